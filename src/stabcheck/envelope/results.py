@@ -17,7 +17,10 @@ Decisions:
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+
+import numpy as np
 
 from stabcheck.envelope.sampling import wilson_interval
 
@@ -111,6 +114,82 @@ class PointResult:
         return self.problem is None and not self.failed_rules
 
 
+class PointList:
+    """Grid points held as PointResult objects (a condition with uncertainty, or one built point by point): the
+    interface of envelope.columns.GridColumns that EnvelopeResult reads."""
+
+    def __init__(self, points):
+        self.points = tuple(points)
+
+    def __len__(self) -> int:
+        return len(self.points)
+
+    def point(self, i: int) -> PointResult:
+        return self.points[i]
+
+    def passed(self) -> np.ndarray:
+        return np.array([p.passed for p in self.points], bool)
+
+    @property
+    def rule_ids(self) -> list[str]:
+        return list(dict.fromkeys(c.rule for p in self.points for c in p.checks))
+
+    def worst_points(self) -> dict:
+        """rule -> (key, point index): the least nominal margin (a failed check without a margin: -inf), the
+        first point of equal keys; rules in the order first judged. Checks not evaluated and checks without a
+        margin that pass are left out."""
+        out: dict = {}
+        for i, point in enumerate(self.points):
+            for check in point.checks:
+                if check.passed is None or (check.margin is None and check.passed):
+                    continue
+                key = -math.inf if check.margin is None else check.margin
+                best = out.get(check.rule)
+                if best is None or key < best[0]:
+                    out[check.rule] = (key, i)
+        return out
+
+
+class Points(Sequence):
+    """Every grid point of an envelope in grid order, over parts (PointList, envelope.columns.GridColumns): a
+    GridColumns point is built as a PointResult when read."""
+
+    def __init__(self, parts=()):
+        self.parts = tuple(p if hasattr(p, "point") else PointList(p) for p in parts)
+
+    def __len__(self) -> int:
+        return sum(len(p) for p in self.parts)
+
+    def __iter__(self):
+        for part in self.parts:
+            for i in range(len(part)):
+                yield part.point(i)
+
+    def __getitem__(self, index):
+        if isinstance(index, slice):
+            return [self[i] for i in range(*index.indices(len(self)))]
+        n = len(self)
+        if index < 0:
+            index += n
+        if not 0 <= index < n:
+            raise IndexError("grid point index out of range")
+        for part in self.parts:
+            if index < len(part):
+                return part.point(index)
+            index -= len(part)
+        raise IndexError("grid point index out of range")
+
+    def __repr__(self) -> str:
+        return f"Points({list(self)!r})"
+
+    def __eq__(self, other) -> bool:
+        if isinstance(other, Points):
+            return len(self) == len(other) and all(a == b for a, b in zip(self, other, strict=True))
+        return NotImplemented
+
+    __hash__ = None  # type: ignore[assignment]
+
+
 @dataclass(frozen=True)
 class EnvelopeResult:
     """A swept or uncertain condition: the sweep ``axes`` ((path, values), ...), the uncertain ``parameters``
@@ -121,34 +200,40 @@ class EnvelopeResult:
     parameters: tuple
     samples: int
     seed: int
-    points: tuple
+    points: Points
     warning: str | None = None
     min_probability: float = 0.95
     worst_case: bool = False
 
+    def __post_init__(self):
+        if not isinstance(self.points, Points):
+            object.__setattr__(self, "points", Points([self.points]))
+
     @property
     def passed(self) -> bool:
-        return all(p.passed for p in self.points)
+        return all(part.passed().all() for part in self.points.parts)
 
     @property
     def failed_points(self) -> list[PointResult]:
-        return [p for p in self.points if not p.passed]
+        return [part.point(int(i)) for part in self.points.parts for i in np.flatnonzero(~part.passed())]
 
     @property
     def rules(self) -> list[str]:
         """Every rule checked at some point, in the order checked."""
-        return list(dict.fromkeys(c.rule for p in self.points for c in p.checks))
+        return list(dict.fromkeys(rule for part in self.points.parts for rule in part.rule_ids))
 
     def worst_points(self) -> dict:
         """Per rule, (the grid point, its check) with the least nominal margin; a failed check without a margin
-        is worst of all. Rules never evaluated and checks without margins (passing) are left out."""
+        is worst of all (the first such point). Rules never evaluated and checks without margins (passing) are
+        left out; rules in the order first judged."""
         out: dict = {}
-        for point in self.points:
-            for check in point.checks:
-                if check.passed is None or (check.margin is None and check.passed):
-                    continue
-                key = -math.inf if check.margin is None else check.margin
-                best = out.get(check.rule)
+        for part in self.points.parts:
+            for rule, (key, i) in part.worst_points().items():
+                best = out.get(rule)
                 if best is None or key < best[0]:
-                    out[check.rule] = (key, point, check)
-        return {rule: (point, check) for rule, (_, point, check) in out.items()}
+                    out[rule] = (key, part, i)
+        found = {}
+        for rule, (_, part, i) in out.items():
+            point = part.point(i)
+            found[rule] = (point, point.check(rule))
+        return found

@@ -2,10 +2,11 @@
 
 The points are built as one stack from arrays (envelope.points.build_points: no mapping, loader run or
 FlightCondition per point; a point that is not valid keeps the loader's problem text). Grid points are
-checked with engine.check_chunks and each keeps its record (modes and checks, messages written from the
-arrays); Monte Carlo samples and the worst-case search go through engine.evaluate_stack, arrays only: a
-pass count, an evaluated count and a margin per rule, no Python object per sample. A condition whose
-numbers come from AVL files is built point by point (``_check_batch`` over engine.check_conditions).
+checked with engine.check_chunks and kept as arrays (envelope.columns.GridColumns: a point's record, its
+modes and checks with their messages, is built when a report reads it); Monte Carlo samples and the
+worst-case search go through engine.evaluate_stack, arrays only: a pass count, an evaluated count and a
+margin per rule, no Python object per sample. A condition whose numbers come from AVL files is built
+point by point (``_check_batch`` over engine.check_conditions).
 
 Work is chunked: grid points CHUNK at a time; at each grid point the samples CHUNK at a time, keeping
 only counts (passes and evaluations per rule, all-pass, redraws) and the KEEP worst samples per rule,
@@ -22,18 +23,24 @@ from typing import Protocol
 import numpy as np
 
 from stabcheck import engine
+from stabcheck.envelope.columns import GridColumns
 from stabcheck.envelope.grid import apply_point, grid_chunk, point_name
 from stabcheck.envelope.paths import Context, nominal_values
 from stabcheck.envelope.points import build_points
-from stabcheck.envelope.results import ALL_RULES, EnvelopeResult, PointMode, PointResult, Probability, Worst
+from stabcheck.envelope.results import (
+    ALL_RULES,
+    EnvelopeResult,
+    PointList,
+    PointMode,
+    PointResult,
+    Points,
+    Probability,
+    Worst,
+)
 from stabcheck.envelope.sampling import draw_chunk
 from stabcheck.envelope.search import search_bounds, worst_case
 from stabcheck.envelope.spec import MAX_CONDITIONS
 from stabcheck.io.aircraft_file import InputError, point_condition
-from stabcheck.physics import identify
-from stabcheck.physics.stack import characteristics_of
-from stabcheck.rules import checks_of
-from stabcheck.vocabulary import EXTRA_MODE_NAMES, MOTIONS
 
 CHUNK = 2048  # conditions per batch
 KEEP = 20  # worst samples kept per rule and grid point (the search's seeds)
@@ -127,22 +134,27 @@ def evaluate_envelope(filename: str, condition, config, grading, options: Envelo
     sweep, uncertainty = source.envelope.sweep, source.envelope.uncertainty
     swept = sweep.names if sweep else ()
     size = sweep.size if sweep else 1
-    points = []
+    parts: list = []
     for start in range(0, size, CHUNK):
         rows = grid_chunk(sweep, start, CHUNK) if sweep else np.zeros((1, 0))
-        records = _grid_records(condition, swept, rows, filename, config, grading, options)
-        if records is None:
+        columns = _grid_columns(condition, swept, rows, filename, config, grading, options)
+        if columns is not None and uncertainty is None:
+            parts.append(columns)
+            continue
+        if columns is not None:
+            records = [columns.point(i) for i in range(len(columns))]
+        else:
             results = _evaluate(condition, swept, rows, filename, config, grading, options.progress)
             records = [_point(condition.name, swept, row, result, options.min_probability)
                        for row, result in zip(rows, results, strict=True)]  # fmt: skip
-        for row, record in zip(rows, records, strict=True):
-            uncertain = uncertainty is not None and record.problem is None
-            points.append(_uncertain(filename, condition, row, record, config, grading, options) if uncertain
-                          else record)  # fmt: skip
+        if uncertainty is not None:
+            records = [_uncertain(filename, condition, row, record, config, grading, options)
+                       if record.problem is None else record for row, record in zip(rows, records, strict=True)]
+        parts.append(PointList(records))
     parameters = uncertainty.names if uncertainty else ()
     return EnvelopeResult(tuple((a.path, a.values) for a in sweep.axes) if sweep else (), parameters,
                           uncertainty.samples if uncertainty else 0, uncertainty.seed if uncertainty else 0,
-                          tuple(points), source.warning, options.min_probability, options.worst_case)  # fmt: skip
+                          Points(parts), source.warning, options.min_probability, options.worst_case)  # fmt: skip
 
 
 def _point(base: str, names, row, result, min_probability: float) -> PointResult:
@@ -154,92 +166,20 @@ def _point(base: str, names, row, result, min_probability: float) -> PointResult
     return PointResult(name, values, modes, result.checks, result.level, min_probability=min_probability)
 
 
-class _LazyView:
-    """Row i's physics.analysis.ConditionAnalysis, built only when a message reads it (most do not)."""
-
-    __slots__ = ("_analysis", "_i", "_view")
-
-    def __init__(self, analysis, i: int):
-        self._analysis, self._i, self._view = analysis, i, None
-
-    def __getattr__(self, name):
-        if self._view is None:
-            self._view = self._analysis.view(self._i)
-        return getattr(self._view, name)
-
-
-def _mode_tables(sa) -> list:
-    """Per analysed motion of a chunk: (motion, its mode names, found (n, codes) bool, words (n, codes) int,
-    unidentified (n,)), the per-row naming of identify._assignment_of as arrays."""
-    out = []
-    for motion_name in MOTIONS:
-        motion = sa.motions.get(motion_name)
-        if motion is None:
-            continue
-        a = motion.assignment
-        codes = (*identify.BASE[motion_name], identify.COUPLED_CODE[motion_name])
-        found = np.zeros((sa.n, len(identify.MODE_NAMES)), bool)
-        for code in codes:
-            found[:, code] = (a.mode == code).any(axis=1)
-        names = identify.LONGITUDINAL_MODES if motion_name == "longitudinal" else identify.LATERAL_MODES
-        out.append((motion, names, found.tolist(), np.asarray(a.word).tolist(), a.unidentified.tolist()))
-    return out
-
-
-def _record_modes(sa, tables: list, i: int) -> dict:
-    """Mode name -> PointMode of row i as the analysis view gives them (physics.analysis._mode_views: the motions
-    in order, each motion's modes then the extra mode it found; exact characteristics where the mode has roots,
-    identification word or "unidentified"), from the arrays of ``_mode_tables``."""
-    out = {}
-    for motion, names, found, words, unidentified in tables:
-        if not motion.present[i]:
-            continue
-        has = [False] * len(identify.MODE_NAMES) if unidentified[i] else found[i]
-        for name in names + tuple(n for n in EXTRA_MODE_NAMES if has[identify.MODE_NAMES.index(n)]):
-            code = identify.MODE_NAMES.index(name)
-            word = words[i][code]
-            identification = identify.WORDS[word] if word != identify.NO_WORD and not unidentified[i] \
-                else "unidentified"  # fmt: skip
-            out[name] = PointMode(characteristics_of(sa, name, i) if has[code] else None, identification)
-    return out
-
-
-def _grid_records(condition, names, rows, filename, config, grading, options: EnvelopeOptions) -> list | None:
-    """The PointResult of each grid point (``rows`` at the paths ``names``), the points built as one stack
-    (envelope.points) and checked by engine.check_chunks; None when the condition cannot be built from arrays."""
+def _grid_columns(condition, names, rows, filename, config, grading, options: EnvelopeOptions) -> GridColumns | None:
+    """The grid points ``rows`` (at the paths ``names``) as envelope.columns.GridColumns: built as one stack
+    (envelope.points) and checked by engine.check_chunks in one chunk; None when the condition cannot be built
+    from arrays."""
     built = build_points(condition, names, rows, filename)
     if built is None:
         return None
-    out: list = [None] * len(rows)
-    for i, problem in built.problems.items():
-        out[i] = PointResult(point_name(condition.name, names, rows[i]), _values(names, rows[i]), problem=problem,
-                             min_probability=options.min_probability)  # fmt: skip
     index = np.flatnonzero(built.valid)
+    checked = None
     if len(index):
-        for checked in engine.check_chunks(built.stack, config, grading):
-            sa = checked.analysis
-            tables = _mode_tables(sa)
-            for k in range(sa.n):
-                i = int(index[checked.start + k])
-                values, name = _values(names, rows[i]), point_name(condition.name, names, rows[i])
-                failure = sa.failure(k)
-                if failure is not None:
-                    if not failure.startswith("the equations cannot be solved"):
-                        failure += "; the numbers overflow in the analysis"
-                    out[i] = PointResult(name, values, problem=failure, min_probability=options.min_probability)
-                    continue
-                checks = tuple(checks_of(checked.verdicts, k, _LazyView(sa, k), checked.config,
-                                         checked.grading.row(k)))  # fmt: skip
-                level = engine.ConditionResult(checks=checks).level
-                out[i] = PointResult(name, values, _record_modes(sa, tables, k), checks, level,
-                                     min_probability=options.min_probability)  # fmt: skip
+        (checked,) = engine.check_chunks(built.stack, config, grading, chunk=len(index))
     if options.progress is not None:
         options.progress.advance(len(rows))
-    return out
-
-
-def _values(names, row) -> dict:
-    return {n: float(v) for n, v in zip(names, row, strict=True)}
+    return GridColumns(condition.name, names, rows, built.problems, checked, index, options.min_probability)
 
 
 def _stack_arrays(condition, names, rows, filename, config, grading, rules, progress):

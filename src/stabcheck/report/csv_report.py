@@ -16,8 +16,11 @@ from __future__ import annotations
 import csv
 import io
 
+import numpy as np
+
 from stabcheck.envelope.results import ALL_RULES
 from stabcheck.report.json_report import number
+from stabcheck.rules.base import FAIL, PASS
 from stabcheck.vocabulary import ALL_MODE_NAMES
 
 HEAD = ("file", "aircraft", "condition", "point", "passed", "level", "problem", "failed_rules")
@@ -36,8 +39,10 @@ def _cell(value) -> str:
     return str(value)
 
 
-def _rows(results):
-    """(file result, condition result, point or None) for every row; point None: the condition itself."""
+def _groups(results):
+    """(file result, condition result or None, part) for every group of rows: part None for the file's error or a
+    condition without a sweep, else one part of the envelope's points (envelope.results.PointList or
+    envelope.columns.GridColumns)."""
     for result in results:
         if result.error is not None:
             yield result, None, None
@@ -47,8 +52,12 @@ def _rows(results):
             if envelope is None:
                 yield result, cond, None
             else:
-                for point in envelope.points:
-                    yield result, cond, point
+                for part in envelope.points.parts:
+                    yield result, cond, part
+
+
+def _columnar(part) -> bool:
+    return hasattr(part, "mode_columns")
 
 
 def _plain_record(cond) -> dict:
@@ -68,53 +77,118 @@ def _point_record(point) -> dict:
             "redrawn": point.redrawn if point.probability else None}  # fmt: skip
 
 
-def render(results) -> str:
-    rows = list(_rows(results))
+def _records(cond, part):
+    if part is None:
+        yield _plain_record(cond)
+        return
+    for i in range(len(part)):
+        yield _point_record(part.point(i))
+
+
+def _header(groups) -> list[str]:
     swept, rules, modes = {}, {}, {}
-    for _, cond, point in rows:
+    for _, cond, part in groups:
         if cond is None:
             continue
-        record = _point_record(point) if point is not None else _plain_record(cond)
-        swept.update(dict.fromkeys(record["values"]))
-        rules.update(dict.fromkeys(c.rule for c in record["checks"]))
-        modes.update(dict.fromkeys(n for n in record["modes"]))
+        if _columnar(part):
+            swept.update(dict.fromkeys(part.names))
+            rules.update(dict.fromkeys(part.rule_ids))
+            modes.update(dict.fromkeys(part.mode_columns()))
+            continue
+        for record in _records(cond, part):
+            swept.update(dict.fromkeys(record["values"]))
+            rules.update(dict.fromkeys(c.rule for c in record["checks"]))
+            modes.update(dict.fromkeys(n for n in record["modes"]))
     mode_names = [m for m in ALL_MODE_NAMES if m in modes]
-    header = [*HEAD, *swept, *(f"{m}.{q}" for m in mode_names for q in (*QUANTITIES, "identification")),
-              *(f"{r}.{c}" for r in rules for c in RULE_COLUMNS), "p_all", "redrawn"]  # fmt: skip
+    return [*HEAD, *swept, *(f"{m}.{q}" for m in mode_names for q in (*QUANTITIES, "identification")),
+            *(f"{r}.{c}" for r in rules for c in RULE_COLUMNS), "p_all", "redrawn"]  # fmt: skip
+
+
+def _floats(values, where=None) -> list[str]:
+    """_cell of each float of ``values`` (its repr; empty where not finite or not ``where``). One repr of the
+    list writes every float as repr(float) would."""
+    if len(values) == 0:
+        return []
+    cells = repr(values.tolist())[1:-1].split(", ")
+    blank = ~np.isfinite(values) if where is None else ~(np.isfinite(values) & where)
+    for i in np.flatnonzero(blank).tolist():
+        cells[i] = ""
+    return cells
+
+
+def _column_rows(result, cond, part, header: list[str]):
+    """The rows of a envelope.columns.GridColumns part, cell by cell as _cell writes a point's record, from its
+    arrays: one list per column, then the rows."""
+    n = len(part)
+    empty = [""] * n
+    columns = dict.fromkeys(header, empty)
+    passed = part.passed().tolist()
+    columns.update(file=[result.path] * n, aircraft=[result.aircraft.name] * n, condition=[cond.name] * n,
+                   point=part.point_names(), passed=["true" if p else "false" for p in passed],
+                   level=["" if v is None else str(v) for v in part.levels()],
+                   problem=[part.problems.get(i, "") for i in range(n)],
+                   failed_rules=[" ".join(r) for r in part.failed_rules()])  # fmt: skip
+    for j, path in enumerate(part.names):
+        columns[path] = _floats(part.rows[:, j])
+    take = np.where(part.ok, part.row, 0)
+    for name, (keyed, has, chars, words) in part.mode_columns().items():
+        for q in QUANTITIES:
+            columns[f"{name}.{q}"] = _floats(chars[q][take], has)
+        columns[f"{name}.identification"] = [w if k else "" for w, k in zip(words, keyed.tolist(), strict=True)]
+    for rule, verdict, _, margin, _ in part.verdicts():
+        columns[f"{rule}.passed"] = [_PASSED.get(v, "") for v in verdict.tolist()]
+        columns[f"{rule}.margin"] = _floats(margin)
+    return zip(*columns.values(), strict=True)
+
+
+_PASSED = {PASS: "true", FAIL: "false"}
+
+
+def render(results) -> str:
+    groups = list(_groups(results))
+    header = _header(groups)
     buffer = io.StringIO()
     writer = csv.writer(buffer, lineterminator="\n")
     writer.writerow(header)
-    for result, cond, point in rows:
-        row = dict.fromkeys(header, "")
-        row["file"] = result.path
+    for result, cond, part in groups:
         if cond is None:
-            row.update(aircraft="", passed="false", problem=str(result.error).splitlines()[0])
+            row = dict.fromkeys(header, "")
+            row.update(file=result.path, aircraft="", passed="false", problem=str(result.error).splitlines()[0])
             writer.writerow(row.values())
             continue
-        record = _point_record(point) if point is not None else _plain_record(cond)
-        row.update(aircraft=result.aircraft.name, condition=cond.name, point=record["name"],
-                   passed=_cell(record["passed"]), level=_cell(record["level"]), problem=_cell(record["problem"]),
-                   failed_rules=" ".join(record["failed"]), redrawn=_cell(record["redrawn"]))  # fmt: skip
-        for path, value in record["values"].items():
-            row[path] = _cell(float(value))
-        for name, mode in record["modes"].items():
-            for q in QUANTITIES:
-                row[f"{name}.{q}"] = _cell(None if mode.exact is None else getattr(mode.exact, q))
-            row[f"{name}.identification"] = mode.identification
-        for check in record["checks"]:
-            row[f"{check.rule}.passed"] = _cell(check.passed)
-            row[f"{check.rule}.margin"] = _cell(None if check.margin is None else float(check.margin))
-        for rule, probability in record["probability"].items():
-            p, low, high = probability.interval
-            if rule == ALL_RULES:
-                row["p_all"] = _cell(p)
-                continue
-            row[f"{rule}.p"], row[f"{rule}.p_low"], row[f"{rule}.p_high"] = _cell(p), _cell(low), _cell(high)
-        for rule, worst in record["worst"].items():
-            row[f"{rule}.worst_margin"] = _cell(worst.margin)
-            row[f"{rule}.worst_found_by"] = worst.found_by
-        writer.writerow(row.values())
+        if _columnar(part):
+            writer.writerows(_column_rows(result, cond, part, header))
+            continue
+        for record in _records(cond, part):
+            writer.writerow(_record_row(result, cond, record, header))
     return buffer.getvalue()
+
+
+def _record_row(result, cond, record: dict, header: list[str]):
+    row = dict.fromkeys(header, "")
+    row["file"] = result.path
+    row.update(aircraft=result.aircraft.name, condition=cond.name, point=record["name"],
+               passed=_cell(record["passed"]), level=_cell(record["level"]), problem=_cell(record["problem"]),
+               failed_rules=" ".join(record["failed"]), redrawn=_cell(record["redrawn"]))  # fmt: skip
+    for path, value in record["values"].items():
+        row[path] = _cell(float(value))
+    for name, mode in record["modes"].items():
+        for q in QUANTITIES:
+            row[f"{name}.{q}"] = _cell(None if mode.exact is None else getattr(mode.exact, q))
+        row[f"{name}.identification"] = mode.identification
+    for check in record["checks"]:
+        row[f"{check.rule}.passed"] = _cell(check.passed)
+        row[f"{check.rule}.margin"] = _cell(None if check.margin is None else float(check.margin))
+    for rule, probability in record["probability"].items():
+        p, low, high = probability.interval
+        if rule == ALL_RULES:
+            row["p_all"] = _cell(p)
+            continue
+        row[f"{rule}.p"], row[f"{rule}.p_low"], row[f"{rule}.p_high"] = _cell(p), _cell(low), _cell(high)
+    for rule, worst in record["worst"].items():
+        row[f"{rule}.worst_margin"] = _cell(worst.margin)
+        row[f"{rule}.worst_found_by"] = worst.found_by
+    return row.values()
 
 
 def render_report(results, options) -> str:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import math
 
 from stabcheck import __version__
@@ -177,6 +176,12 @@ def crash_dict(result) -> dict:
 
 
 def json_report(results, profile: str = "notes") -> dict:
+    """The JSON document of SPEC section 4.2 as a value, every string safe to encode (text_safety.json_safe)."""
+    return json_safe(document(results, profile))
+
+
+def document(results, profile: str = "notes") -> dict:
+    """The JSON document of SPEC section 4.2 as a value, strings as the files and results give them."""
     files = []
     for r in results:
         files.append({
@@ -187,16 +192,19 @@ def json_report(results, profile: str = "notes") -> dict:
             "error": error_dict(r.error) if r.error else (crash_dict(r) if r.crash else None),
             "conditions": [condition_dict(c) for c in r.conditions],
         })  # fmt: skip
-    return json_safe({
+    return {
         "schema": SCHEMA,
         "stabcheck_version": __version__,
         "profile": profile,
         "passed": all(r.passed for r in results),
         "files": files,
-    })
+    }
 
 
 
 def render_report(results, options) -> str:
-    """The JSON document as text (``json.dumps``, never NaN). Registered in report.FORMATS."""
-    return json.dumps(json_report(results, options.profile), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+    """The JSON document as text (report.json_text.dumps: json.dumps's indented text of json_report, never NaN).
+    Registered in report.FORMATS."""
+    from stabcheck.report.json_text import dumps
+
+    return dumps(document(results, options.profile)) + "\n"

@@ -9,7 +9,12 @@ condition's only.
 
 from __future__ import annotations
 
+import numpy as np
+
 from stabcheck.report.json_report import characteristics_dict, number
+from stabcheck.rules.base import FAIL, NOT_EVALUATED, PASS
+
+QUANTITIES = ("natural_frequency", "damping_ratio", "period", "time_to_half", "time_to_double", "time_constant")
 
 
 def probability_dict(probability) -> dict:
@@ -28,9 +33,7 @@ def worst_dict(worst) -> dict:
 def point_dict(point) -> dict:
     modes = {}
     for name, mode in point.modes.items():
-        record = characteristics_dict(mode.exact) or dict.fromkeys(
-            ("eigenvalues", "natural_frequency", "damping_ratio", "period", "time_to_half", "time_to_double",
-             "time_constant"))  # fmt: skip
+        record = characteristics_dict(mode.exact) or dict.fromkeys(("eigenvalues", *QUANTITIES))
         modes[name] = {**record, "identification": mode.identification}
     out = {
         "name": point.name,
@@ -51,6 +54,60 @@ def point_dict(point) -> dict:
     return out
 
 
+def _numbers(values) -> list:
+    """number() of each float of ``values``: None where not finite."""
+    out = values.tolist()
+    for i in np.flatnonzero(~np.isfinite(values)).tolist():
+        out[i] = None
+    return out
+
+
+_PASSED = {PASS: True, FAIL: False, NOT_EVALUATED: None}
+
+
+def column_point_dicts(part) -> list[dict]:
+    """point_dict of every point of an envelope.columns.GridColumns, from its arrays (no PointResult)."""
+    n = len(part)
+    take = np.where(part.ok, part.row, 0)
+    names, rows = part.point_names(), part.rows
+    columns = [_numbers(rows[:, j]) for j in range(rows.shape[1])]
+    values = [dict(zip(part.names, row, strict=True)) for row in zip(*columns, strict=True)] if columns \
+        else [{} for _ in range(n)]  # fmt: skip
+    passed, levels, failed = part.passed().tolist(), part.levels(), part.failed_rules()
+    modes = []
+    for name, (keyed, has, chars, words) in part.mode_columns().items():
+        count = chars["count"][take].tolist()
+        eigenvalues = chars["eigenvalues"][take]
+        pairs = [_numbers(eigenvalues.real[:, j]) for j in range(eigenvalues.shape[1])]
+        imag = [_numbers(eigenvalues.imag[:, j]) for j in range(eigenvalues.shape[1])]
+        quantities = [_numbers(chars[q][take]) for q in QUANTITIES]
+        modes.append((name, keyed.tolist(), has.tolist(), count, pairs, imag, quantities, words))
+    checks = [(rule, [_PASSED[v] for v in verdict.tolist()], _numbers(value), _numbers(margin))
+              for rule, verdict, value, margin, _ in part.verdicts()]  # fmt: skip
+    ok = part.ok.tolist()
+    out = []
+    for i in range(n):
+        record: dict = {"name": names[i], "values": values[i], "passed": passed[i], "level": levels[i],
+                        "problem": part.problems.get(i), "failed_rules": failed[i], "modes": {},
+                        "checks": []}  # fmt: skip
+        if ok[i]:
+            found = record["modes"]
+            for name, keyed, has, count, real, imag, quantities, words in modes:
+                if not keyed[i]:
+                    continue
+                if has[i]:
+                    mode = {"eigenvalues": [[real[j][i], imag[j][i]] for j in range(count[i])],
+                            **{q: quantities[k][i] for k, q in enumerate(QUANTITIES)}}  # fmt: skip
+                else:
+                    mode = dict.fromkeys(("eigenvalues", *QUANTITIES))
+                mode["identification"] = words[i]
+                found[name] = mode
+            record["checks"] = [{"rule": rule, "passed": verdict[i], "value": value[i], "margin": margin[i]}
+                                for rule, verdict, value, margin in checks]  # fmt: skip
+        out.append(record)
+    return out
+
+
 def envelope_dict(envelope) -> dict:
     """The keys a swept or uncertain condition adds to its record."""
     out: dict = {"sweep": {path: list(values) for path, values in envelope.axes}}
@@ -60,5 +117,6 @@ def envelope_dict(envelope) -> dict:
                               "worst_case": envelope.worst_case,
                               "redrawn": sum(p.redrawn for p in envelope.points)}  # fmt: skip
     out["points_passed"] = envelope.passed
-    out["points"] = [point_dict(p) for p in envelope.points]
+    out["points"] = [record for part in envelope.points.parts for record in
+                     (column_point_dicts(part) if hasattr(part, "mode_columns") else map(point_dict, part.points))]
     return out

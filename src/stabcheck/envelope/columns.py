@@ -1,0 +1,241 @@
+"""A chunk of grid points kept as arrays (SPEC section 5): what the reports read without an object per point.
+
+envelope/run.py checks the valid points of a sweep chunk as one stack (engine.check_chunks) and keeps
+the checked chunk in a GridColumns. The verdicts, Levels, failed rules and worst points, and the cells
+of the CSV and JSON reports, come from its arrays; ``point(i)`` builds grid point i's
+envelope.results.PointResult (modes, and checks with their messages) only when a report asks for it
+(the table, the CI formats, a picture). Both read the same arrays, so they give the same numbers bit
+for bit.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from stabcheck.envelope.grid import point_name
+from stabcheck.envelope.results import PointMode, PointResult
+from stabcheck.physics import identify
+from stabcheck.physics.stack import MODE_CODE, characteristics_of
+from stabcheck.rules import checks_of
+from stabcheck.rules.base import FAIL, NOT_EVALUATED
+from stabcheck.vocabulary import EXTRA_MODE_NAMES, MOTIONS, WORSE_THAN_3
+
+UNIDENTIFIED_WORD = "unidentified"
+
+
+def analysis_failure(sa, k: int) -> str | None:
+    """Why checked row k is a failed grid point (physics.stack.StackAnalysis.failure), None when it is not; an
+    intermediate that is not finite is reported as an overflow (as engine.check_file judges a condition)."""
+    failure = sa.failure(k)
+    if failure is not None and not failure.startswith("the equations cannot be solved"):
+        failure += "; the numbers overflow in the analysis"
+    return failure
+
+
+class _LazyView:
+    """Row i's physics.analysis.ConditionAnalysis, built only when a message reads it (most do not)."""
+
+    __slots__ = ("_analysis", "_i", "_view")
+
+    def __init__(self, analysis, i: int):
+        self._analysis, self._i, self._view = analysis, i, None
+
+    def __getattr__(self, name):
+        if self._view is None:
+            self._view = self._analysis.view(self._i)
+        return getattr(self._view, name)
+
+
+class GridColumns:
+    """``rows`` (n, k) grid points at the swept paths ``names`` of condition ``base``; ``problems`` point ->
+    why it is not a valid flight condition; ``checked`` the engine.CheckedChunk of the valid points (None when
+    there is none), ``index`` the point of each checked row."""
+
+    def __init__(self, base: str, names: tuple, rows: np.ndarray, problems: dict, checked, index: np.ndarray,
+                 min_probability: float):  # fmt: skip
+        self.base, self.names, self.rows, self.min_probability = base, tuple(names), rows, min_probability
+        self.checked = checked
+        self.row = np.full(len(rows), -1, np.intp)  # the checked row of each point, -1 for none
+        self.problems = dict(problems)
+        if checked is not None:
+            self.row[index] = np.arange(len(index))
+            sa = checked.analysis
+            for k in sorted({*sa.errors, *sa.non_finite}):
+                self.row[index[k]] = -1
+                self.problems[int(index[k])] = analysis_failure(sa, k)
+        self.ok = self.row >= 0  # points with modes and checks
+        self._tables: list | None = None
+        self._verdicts: list | None = None
+        self._levels: list | None = None
+        self._modes: dict | None = None
+
+    def __len__(self) -> int:
+        return len(self.rows)
+
+    # -- arrays ------------------------------------------------------------------------------------------------
+
+    @property
+    def rule_ids(self) -> list[str]:
+        """The rules checked at these points, in the configuration's order ([] when no point was checked)."""
+        if self.checked is None or not self.ok.any():
+            return []
+        return [v.rule_id for v in self.checked.verdicts]
+
+    def verdicts(self) -> list:
+        """Per rule (rule id, passed (n,) int8, value (n,), margin (n,), margin unit (n,) list): the rule's
+        final verdict at every point; NOT_EVALUATED and NaN at a point without checks."""
+        if self._verdicts is not None:
+            return self._verdicts
+        out: list = []
+        self._verdicts = out
+        if not self.rule_ids:
+            return out
+        take = np.where(self.ok, self.row, 0)
+        for v in self.checked.verdicts:
+            passed = np.where(self.ok, v.passed[take], NOT_EVALUATED).astype(np.int8)
+            value, margin = (np.where(self.ok, x[take], np.nan) for x in (v.value, v.margin))
+            units = [v.units[u] for u in v.margin_unit[take].tolist()]
+            out.append((v.rule_id, passed, value, margin, units))
+        return out
+
+    def failed(self) -> np.ndarray:
+        """(n, rules) bool: the rule fails at the point."""
+        verdicts = self.verdicts()
+        if not verdicts:
+            return np.zeros((len(self), 0), bool)
+        return np.stack([v[1] == FAIL for v in verdicts], axis=1)
+
+    def passed(self) -> np.ndarray:
+        """(n,) bool: a valid point at which no check fails (PointResult.passed without uncertainty)."""
+        return self.ok & ~self.failed().any(axis=1)
+
+    def levels(self) -> list:
+        """Per point the worst Level of its graded checks (engine.ConditionResult.level), None where none."""
+        if self._levels is not None:
+            return self._levels
+        out: list = [None] * len(self)
+        self._levels = out
+        if not self.rule_ids:
+            return out
+        take = np.where(self.ok, self.row, 0)
+        level = np.stack([v.level[take].astype(np.int64) for v in self.checked.verdicts], axis=1)
+        failed_without = np.stack([(v.passed[take] == FAIL) & (v.level[take] == 0) for v in self.checked.verdicts],
+                                  axis=1).any(axis=1)  # fmt: skip
+        graded = self.ok & (level > 0).any(axis=1)
+        worst = np.where(failed_without, WORSE_THAN_3, level.max(axis=1))
+        for i in np.flatnonzero(graded).tolist():
+            out[i] = int(worst[i])
+        return out
+
+    def failed_rules(self) -> list[list[str]]:
+        """Per point the rules that fail there, in the configuration's order."""
+        failed = self.failed()
+        rules = self.rule_ids
+        out: list[list[str]] = [[] for _ in range(len(self))]
+        for i, j in zip(*np.nonzero(failed), strict=True):
+            out[int(i)].append(rules[int(j)])
+        return out
+
+    def point_names(self) -> list[str]:
+        return [point_name(self.base, self.names, row) for row in self.rows]
+
+    def mode_tables(self) -> list:
+        """Per analysed motion: (motion stack, its mode names, found (n, codes) bool, words (n, codes) int,
+        unidentified (n,)), by checked row: the naming identify._assignment_of gives a row, as arrays."""
+        if self._tables is None:
+            self._tables = [] if self.checked is None else _mode_tables(self.checked.analysis)
+        return self._tables
+
+    def mode_columns(self) -> dict:
+        """Mode name -> (keyed (n,) bool: the point reports the mode; has (n,) bool: it has exact roots;
+        characteristics arrays by checked row (physics.characteristics.characteristics_stack) or None;
+        identification (n,) list of words), in the order the points report their modes."""
+        if self._modes is not None:
+            return self._modes
+        out: dict = {}
+        self._modes = out
+        if self.checked is None:
+            return out
+        take = np.where(self.ok, self.row, 0)
+        for motion, names, found, words, unidentified in self.mode_tables():
+            present = self.ok & motion.present[take]
+            lost = np.asarray(unidentified, bool)[take]
+            found_at = np.asarray(found, bool)[take] & ~lost[:, None]
+            word_at = np.asarray(words)[take]
+            for name in names + EXTRA_MODE_NAMES:
+                code = identify.MODE_NAMES.index(name)
+                keyed = present & found_at[:, code] if name in EXTRA_MODE_NAMES else present
+                if not keyed.any():
+                    continue
+                chars = motion.exact[MODE_CODE[name]]
+                has = keyed & found_at[:, code] & (chars["count"][take] > 0)
+                word = [identify.WORDS[w] if w != identify.NO_WORD and not lo else UNIDENTIFIED_WORD
+                        for w, lo in zip(word_at[:, code].tolist(), lost.tolist(), strict=True)]  # fmt: skip
+                out[name] = (keyed, has, chars, word)
+        return out
+
+    def worst_points(self) -> dict:
+        """rule -> (key, point) of the least nominal margin (a failure without a margin: -inf; the first point of
+        equal keys), rules in the order first judged (envelope.results.PointList.worst_points). A check not
+        evaluated, or one that passes without a margin, is not judged."""
+        found = []
+        for position, (rule, passed, _, margin, _) in enumerate(self.verdicts()):
+            judged = (passed != NOT_EVALUATED) & ~(np.isnan(margin) & (passed != FAIL))
+            if not judged.any():
+                continue
+            where = np.flatnonzero(judged)
+            key = np.where(np.isnan(margin[where]), -np.inf, margin[where])
+            k = int(np.argmin(key))  # the first of equal keys
+            found.append((int(where[0]), position, rule, float(key[k]), int(where[k])))
+        return {rule: (key, i) for _, _, rule, key, i in sorted(found)}
+
+    # -- one point as an object --------------------------------------------------------------------------------
+
+    def point(self, i: int) -> PointResult:
+        """Grid point i as a PointResult (its checks' messages written now)."""
+        row = self.rows[i]
+        values = {n: float(v) for n, v in zip(self.names, row, strict=True)}
+        name = point_name(self.base, self.names, row)
+        k = int(self.row[i])
+        if k < 0:
+            return PointResult(name, values, problem=self.problems[i], min_probability=self.min_probability)
+        checked = self.checked
+        sa = checked.analysis
+        checks = tuple(checks_of(checked.verdicts, k, _LazyView(sa, k), checked.config, checked.grading.row(k)))
+        return PointResult(name, values, _record_modes(sa, self.mode_tables(), k), checks, self.levels()[i],
+                           min_probability=self.min_probability)  # fmt: skip
+
+
+def _mode_tables(sa) -> list:
+    """See GridColumns.mode_tables."""
+    out = []
+    for motion_name in MOTIONS:
+        motion = sa.motions.get(motion_name)
+        if motion is None:
+            continue
+        a = motion.assignment
+        codes = (*identify.BASE[motion_name], identify.COUPLED_CODE[motion_name])
+        found = np.zeros((sa.n, len(identify.MODE_NAMES)), bool)
+        for code in codes:
+            found[:, code] = (a.mode == code).any(axis=1)
+        names = identify.LONGITUDINAL_MODES if motion_name == MOTIONS[0] else identify.LATERAL_MODES
+        out.append((motion, names, found.tolist(), np.asarray(a.word).tolist(), a.unidentified.tolist()))
+    return out
+
+
+def _record_modes(sa, tables: list, i: int) -> dict:
+    """Mode name -> PointMode of checked row i as the analysis view gives them (physics.analysis._mode_views:
+    the motions in order, each motion's modes then the extra mode it found; exact characteristics where the
+    mode has roots, identification word or "unidentified")."""
+    out = {}
+    for motion, names, found, words, unidentified in tables:
+        if not motion.present[i]:
+            continue
+        has = [False] * len(identify.MODE_NAMES) if unidentified[i] else found[i]
+        for name in names + tuple(n for n in EXTRA_MODE_NAMES if has[identify.MODE_NAMES.index(n)]):
+            code = identify.MODE_NAMES.index(name)
+            word = words[i][code]
+            identification = identify.WORDS[word] if word != identify.NO_WORD and not unidentified[i] \
+                else UNIDENTIFIED_WORD  # fmt: skip
+            out[name] = PointMode(characteristics_of(sa, name, i) if has[code] else None, identification)
+    return out

@@ -39,6 +39,25 @@ def test_defaults_cover_every_registered_rule_and_the_notes_limits():
                       "roll-subsidence-stable": 0.0, "spiral-time-to-double": 20.0}
 
 
+def _typed(value):
+    """``value`` with the type of every scalar beside it, so 1 and 1.0 (or 0 and False) differ."""
+    if isinstance(value, dict):
+        return {k: _typed(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_typed(v) for v in value]
+    return (type(value).__name__, value)
+
+
+def test_shipped_defaults_read_by_libyaml_equal_the_yaml_1_2_reading():
+    """config._defaults reads the package's profiles.yaml with libyaml's loader (YAML 1.1); it must give what
+    the project's YAML 1.2 loader gives, value and type, or a limit could change silently."""
+    from stabcheck.io.yaml12 import load
+
+    fast = config._defaults().data
+    assert _typed(fast) == _typed(load(config._profiles_text()).data)
+    assert fast["rules"]["short-period-period"]["limit"] == 1.25 and fast["profiles"]["notes"]
+
+
 def test_yaml_config_found_upwards_overrides_a_limit(project, run_cli):
     (project / "stabcheck.yaml").write_text(
         "profile: mil-f-8785c\nrules:\n  mil-roll-mode:\n    max-time-constant: {B: {I: [0.1, 3.0, 10.0]}}\n"

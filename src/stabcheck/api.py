@@ -55,7 +55,7 @@ def check(paths: Iterable[str | PathLike], profile: str | None = None, config: C
     every core; the command's --jobs). Raises config.ConfigError for a configuration that
     cannot be used, ValueError for a ``min_probability`` outside [0, 1].
     """
-    from stabcheck.envelope.run import EnvelopeOptions
+    from stabcheck.envelope.options import EnvelopeOptions
 
     if not 0.0 <= min_probability <= 1.0:
         raise ValueError(f"min_probability must be between 0 and 1, found {min_probability}")

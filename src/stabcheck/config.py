@@ -82,11 +82,23 @@ class Config:
     exclude: tuple = ()
 
 
+def _profiles_text() -> str:
+    # The package's own file, read without importlib.resources (whose import alone costs start-up time).
+    return (Path(__file__).parent / "data" / "profiles.yaml").read_text("utf-8")
+
+
 @functools.lru_cache(maxsize=1)
 def _defaults() -> Document:
-    # The package's own file, read without importlib.resources (whose import alone costs start-up time).
-    text = (Path(__file__).parent / "data" / "profiles.yaml").read_text("utf-8")
-    return load(text)
+    """The shipped profiles.yaml. Read by libyaml's own loader where PyYAML has it (a few milliseconds of every
+    run less than the marked YAML 1.2 loader; no marks are needed for the package's own file, and
+    tests/test_config.py checks the two loaders give the same values, types included)."""
+    text = _profiles_text()
+    try:
+        import yaml
+
+        return Document(yaml.load(text, Loader=yaml.CSafeLoader), {})
+    except AttributeError:  # PyYAML built without libyaml
+        return load(text)
 
 
 def defaults() -> dict:

@@ -366,7 +366,7 @@ def check_walk(walk: WalkResult, profile: str = DEFAULT_PROFILE, config: Config 
 
     All files are loaded first, so the run's size (grid points x samples, SPEC section 5) is checked before
     any work: over the limit, every file with a sweep or uncertainty is an error."""
-    from stabcheck.envelope.run import over_limit, run_size
+    from stabcheck.envelope.options import over_limit, run_size
 
     loaded: list = []
     for entry in walk.entries:

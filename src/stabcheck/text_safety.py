@@ -19,14 +19,21 @@ non-UTF-8 bytes into U+DC80..U+DCFF) or characters XML 1.0 cannot hold.
 
 from __future__ import annotations
 
+import functools
 import re
 
 _NAMED = {"\n": "\\n", "\r": "\\r", "\t": "\\t"}
 # C0 and C1 controls, DEL, bidirectional embeddings/overrides/isolates, line and paragraph separators,
 # and every lone surrogate.
-_UNSAFE = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069\ud800-\udfff]")
-_SURROGATE = re.compile("[\ud800-\udfff]")
-_NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
+# Compiled when first used (the character classes cost milliseconds to compile; most runs need one or none).
+_UNSAFE = "[\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069\ud800-\udfff]"
+_SURROGATE = "[\ud800-\udfff]"
+_NOT_XML = "[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]"
+
+
+@functools.cache
+def _pattern(text: str) -> re.Pattern:
+    return re.compile(text)
 
 
 def _escape(match: re.Match) -> str:
@@ -41,17 +48,17 @@ def _escape(match: re.Match) -> str:
 
 def printable(text) -> str:
     """``text`` on one line with every control character visible as an escape."""
-    return _UNSAFE.sub(_escape, str(text))
+    return _pattern(_UNSAFE).sub(_escape, str(text))
 
 
 def no_surrogates(text) -> str:
     """``text`` with lone surrogates escaped (valid UTF-8 once encoded); other characters kept."""
-    return _SURROGATE.sub(_escape, str(text))
+    return _pattern(_SURROGATE).sub(_escape, str(text))
 
 
 def xml_text(text) -> str:
     """``text`` with every character XML 1.0 forbids escaped visibly; tab, newline and CR kept."""
-    return _NOT_XML.sub(_escape, str(text))
+    return _pattern(_NOT_XML).sub(_escape, str(text))
 
 
 def xml_attribute(text) -> str:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import shutil
 import sys
 
 import click
@@ -148,6 +147,10 @@ def same_file(output: str, paths) -> bool:
 
 def _stdout_width() -> int:
     """The table width for --output: stdout's terminal width, 80 when stdout is not a terminal."""
-    return shutil.get_terminal_size((80, 24)).columns if sys.stdout.isatty() else 80
+    if not sys.stdout.isatty():
+        return 80
+    import shutil  # (and the archive modules it imports) only for a terminal
+
+    return shutil.get_terminal_size((80, 24)).columns
 
 

@@ -17,14 +17,20 @@ so memory does not grow with the number of samples. The worst samples seed the w
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Protocol
 
 import numpy as np
 
 from stabcheck import engine
 from stabcheck.envelope.columns import GridColumns
 from stabcheck.envelope.grid import apply_point, grid_chunk, point_name
+from stabcheck.envelope.options import (  # noqa: F401 (the run's options, importable from here too)
+    DEFAULT_MIN_PROBABILITY,
+    EnvelopeOptions,
+    Progress,
+    conditions_of,
+    over_limit,
+    run_size,
+)
 from stabcheck.envelope.paths import Context, nominal_values
 from stabcheck.envelope.points import build_points
 from stabcheck.envelope.results import (
@@ -39,7 +45,6 @@ from stabcheck.envelope.results import (
 )
 from stabcheck.envelope.sampling import draw_chunk
 from stabcheck.envelope.search import search_bounds, worst_case
-from stabcheck.envelope.spec import MAX_CONDITIONS
 from stabcheck.io.aircraft_file import InputError, point_condition
 
 CHUNK = 2048  # conditions per batch
@@ -47,51 +52,6 @@ KEEP = 20  # worst samples kept per rule and grid point (the search's seeds)
 PENALTY = 1.0e6  # the margin the search sees for a failure without a margin (a mode not identified, a bad point)
 SEARCH_ITERATIONS = 30  # differential-evolution generations
 SEARCH_POPULATION = 10  # members per parameter
-DEFAULT_MIN_PROBABILITY = 0.95
-
-
-class Progress(Protocol):
-    """Where a long run reports how far it is (the command's progress bar); conditions evaluated."""
-
-    def start(self, total: int) -> None: ...
-
-    def advance(self, count: int) -> None: ...
-
-    def stop(self) -> None: ...
-
-
-@dataclass(frozen=True)
-class EnvelopeOptions:
-    """``worst_case``: search the uncertainty box per rule; ``min_probability``: the least P(pass) of a rule
-    that passes [0, 1]; ``progress``: told of the work done (None: nothing is reported)."""
-
-    worst_case: bool = False
-    min_probability: float = DEFAULT_MIN_PROBABILITY
-    progress: Progress | None = None
-
-
-def conditions_of(condition) -> int:
-    """How many conditions a condition stands for: grid points x samples (1 for a plain condition)."""
-    source = condition.envelope
-    if source is None:
-        return 1
-    envelope = source.envelope
-    points = envelope.sweep.size if envelope.sweep else 1
-    return points * (envelope.uncertainty.samples if envelope.uncertainty else 1)
-
-
-def run_size(aircraft_list) -> int:
-    """Conditions in a whole run (SPEC section 5: at most MAX_CONDITIONS, checked before any work)."""
-    return sum(conditions_of(c) for aircraft in aircraft_list for c in aircraft.conditions)
-
-
-def over_limit(total: int) -> str | None:
-    if total <= MAX_CONDITIONS:
-        return None
-    return (f"the run has {total:.3g} conditions (grid points x samples over every file); "
-            f"at most {MAX_CONDITIONS:.0e} in one run")  # fmt: skip
-
-
 def _check_batch(conditions, config, grading) -> list:
     """Analyse and check many conditions as stacks (engine.check_conditions): a ConditionResult each, or the
     reason (str) it could not be evaluated (the equations cannot be solved, or a number overflows), as

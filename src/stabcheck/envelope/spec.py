@@ -30,6 +30,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from stabcheck.envelope.options import MAX_CONDITIONS
 from stabcheck.envelope.paths import (
     POSITIVE,
     SAME_QUANTITY,
@@ -41,7 +42,6 @@ from stabcheck.envelope.paths import (
 )
 from stabcheck.io.problems import Checker, describe
 
-MAX_CONDITIONS = 10**8  # grid points x samples, per condition (SPEC section 5)
 MAX_STEPS = 10**6  # values on one range axis
 DISTRIBUTIONS = ("uniform", "normal")
 PARAMETER_KEYS = ("relative", "sigma", "from", "to", "distribution")

@@ -11,10 +11,8 @@ import math
 import sys
 from pathlib import Path
 
-from stabcheck.envelope.grid import apply_point
-from stabcheck.io import atmosphere, avl, avl_links, forms, plausibility
+from stabcheck.io import atmosphere, avl_links, forms, plausibility
 from stabcheck.io.derivative_block import derivative_block
-from stabcheck.io.envelope_source import envelope_source
 from stabcheck.io.problems import Checker, Problem, describe
 from stabcheck.io.safe_files import UnsafeFileError, read_regular_file
 from stabcheck.io.validity import check_inertia, check_needed, physics_defined, written_marks
@@ -140,6 +138,8 @@ def _mass_block(check: Checker, value, path: tuple, required: bool, base: Path) 
     out = {k: check.number(v, path + (k,), positive=(k != "E")) for k, v in block.items()
            if k in MASS_KEYS and k != "avl"}  # fmt: skip
     if "avl" in block:
+        from stabcheck.io import avl  # imported only for a file that names AVL files
+
         out["avl"] = avl_links.linked_file(check, base, block["avl"], path + ("avl",), avl.read_mass)
     if "m" in block and "W" in block:
         check.fail(path + ("W",), "expected exactly one of m (mass) and W (weight), found both")
@@ -167,7 +167,11 @@ def _condition(check: Checker, item, index: int, units: str, ref: dict, base_mas
         check.fail(path + ("alpha0",), "alpha0 applies only with axes: body (stability axes have alpha0 = 0)")
     gamma0 = check.number(cond["gamma0"], path + ("gamma0",), lo=-89.0, hi=89.0) if "gamma0" in cond else 0.0
     g = check.number(cond["g"], path + ("g",), positive=True) if "g" in cond else GRAVITY[units]
-    st = avl_links.linked_file(check, base, cond["avl"], path + ("avl",), avl.read_st) if "avl" in cond else None
+    st = None
+    if "avl" in cond:
+        from stabcheck.io import avl  # imported only for a file that names AVL files
+
+        st = avl_links.linked_file(check, base, cond["avl"], path + ("avl",), avl.read_st)
     if "avl" in cond and st is None:
         return None
     CL = check.number(cond["CL"], path + ("CL",)) if "CL" in cond else (st.CL if st else None)  # AVL's CLtot
@@ -200,6 +204,8 @@ def _condition(check: Checker, item, index: int, units: str, ref: dict, base_mas
     category, CLa = _flying_qualities(check, cond, path, block, lon)
     envelope = None
     if "sweep" in cond or "uncertainty" in cond:
+        from stabcheck.io.envelope_source import envelope_source  # imported only for a swept or uncertain condition
+
         envelope = envelope_source(check, cond, path, units, ref, base_mass, base)
     if V is None or rho is None or alpha0 is None or gamma0 is None or g is None or (CL is None and "CL" in cond):
         return None
@@ -249,6 +255,8 @@ def point_condition(condition: FlightCondition, names, row, filename: str = "<te
     source = condition.envelope
     if source is None:
         raise ValueError(f"condition {condition.name!r} has no sweep or uncertainty")
+    from stabcheck.envelope.grid import apply_point
+
     mapping = apply_point(source.mapping, names, row, base_name=condition.name)
     check = Checker(source.document)
     point = _condition(check, mapping, source.index, source.units, source.reference, source.mass, source.base)

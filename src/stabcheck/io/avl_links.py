@@ -9,10 +9,13 @@ file's own keys winning.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from stabcheck.io import avl
 from stabcheck.io.problems import Checker, Problem, describe
 from stabcheck.vocabulary import BLOCK_KEYS, COEFFICIENTS
+
+if TYPE_CHECKING:
+    from stabcheck.io.avl import MassFile
 
 
 def linked_file(check: Checker, base: Path, value, path: tuple, reader):
@@ -33,9 +36,11 @@ def linked_file(check: Checker, base: Path, value, path: tuple, reader):
             else:
                 check.problems.append(Problem(problem.message, (), problem.line, problem.column, str(target)))
         return None
+    from stabcheck.io.avl.text import AvlError  # the readers are imported only for a file that names AVL files
+
     try:
         return reader(text, str(target))
-    except avl.AvlError as exc:
+    except AvlError as exc:
         check.problems.extend(exc.problems)
         return None
 
@@ -64,7 +69,7 @@ def layered_mass(check: Checker, layers: list, units: str, st, axes: str | None,
     return mass, where
 
 
-def _mass_file_values(check: Checker, file: avl.MassFile, units: str, st, axes: str | None, path: tuple) -> dict:
+def _mass_file_values(check: Checker, file: MassFile, units: str, st, axes: str | None, path: tuple) -> dict:
     totals = file.si() if units == "SI" else file.imperial()
     values = {k: totals[k] for k in ("m", "A", "B", "C", "E")}
     if axes == "stability":
@@ -73,6 +78,8 @@ def _mass_file_values(check: Checker, file: avl.MassFile, units: str, st, axes: 
                              "needs the trim incidence to rotate them; name the condition's AVL .st file with "
                              "`avl:`, or use axes: body, or give A, C and E in the condition's mass block")  # fmt: skip
         else:
+            from stabcheck.io import avl
+
             values["A"], values["C"], values["E"] = avl.inertia_in_stability_axes(values["A"], values["C"],
                                                                                   values["E"], st.alpha)  # fmt: skip
     return values
@@ -84,6 +91,8 @@ def reference_of(st, layers: list, units: str) -> dict:
     files = [layer["avl"] for layer, _ in layers if layer.get("avl") is not None]
     scale = 1.0
     if files:
+        from stabcheck.io import avl
+
         scale = files[-1].length_unit / (avl.FOOT if units == "imperial" else 1.0)
     S, c, b = (st.reference[k] for k in ("S", "c", "b"))
     return {"S": S * scale * scale, "c": c * scale, "b": b * scale}
@@ -96,6 +105,8 @@ def coefficients_of(check: Checker, cond: dict, path: tuple, st) -> dict | None:
     if not isinstance(given, dict):
         check.fail(path + (COEFFICIENTS,), f"expected a mapping, found {describe(given)}")
         return None
+    from stabcheck.io import avl
+
     (lon_required, _), (lat_required, _), _ = BLOCK_KEYS[COEFFICIENTS]
     missing = avl.missing_coefficients(st, set(given), lon_required + lat_required)
     for key in missing:

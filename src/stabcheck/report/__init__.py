@@ -12,7 +12,6 @@ from __future__ import annotations
 import errno
 import importlib
 import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -55,6 +54,8 @@ def write_atomic(path: str, text: str) -> None:
     any earlier file at ``path`` as it was. A target that exists and is not a regular
     file (a device, a FIFO, a symbolic link, a folder) is never replaced (OSError).
     """
+    import tempfile  # (and the shutil it imports) only when a report is written to a file
+
     target = Path(path)
     if target.is_symlink() or (target.exists() and not target.is_file()):
         raise IsADirectoryError(errno.EEXIST, "exists and is not a regular file; not replaced", str(target))

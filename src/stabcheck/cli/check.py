@@ -68,7 +68,7 @@ def _check(paths, output_format, output, profile, aircraft_class, category, requ
            nondimensional, shapes, worst_case=False, min_probability=0.95, jobs=1) -> int:
     from stabcheck.api import check
     from stabcheck.config import ConfigError, load_config
-    from stabcheck.report import RenderOptions, render, write_atomic
+    from stabcheck.report import RenderOptions, write_atomic, write_report
     from stabcheck.report.progress import ProgressBar
 
     try:
@@ -103,12 +103,11 @@ def _check(paths, output_format, output, profile, aircraft_class, category, requ
         console.on_broken_pipe = _broken_pipe  # type: ignore[method-assign]  # rich's own handler exits 1
     options = RenderOptions(config.profile, nondimensional, shapes, width=_stdout_width(), console=console,
                             excluded=len(report.excluded))  # fmt: skip
-    text = render(output_format, report.files, options)
     if output is None:
-        click.echo(text, nl=False)
+        write_report(output_format, report.files, options, lambda piece: click.echo(piece, nl=False))
         return report.exit_code
     try:
-        write_atomic(output, text)
+        write_atomic(output, lambda sink: write_report(output_format, report.files, options, sink))
     except OSError as exc:
         click.echo(f"stabcheck: cannot write the report to {output}: {exc.strerror or exc}", err=True)
         return EXIT_USAGE

@@ -47,8 +47,22 @@ def render(format_name: str, results, options: RenderOptions | None = None) -> s
     return module.render_report(results, options or RenderOptions())
 
 
-def write_atomic(path: str, text: str) -> None:
+def write_report(format_name: str, results, options: RenderOptions | None, sink) -> None:
+    """The report of ``results`` in ``format_name`` written to ``sink`` (called with pieces of text, in order):
+    piece by piece where the format's module has ``write_report(results, options, sink)`` (json, csv: a large
+    sweep is never one string), else its whole text at once."""
+    module = importlib.import_module(FORMATS[format_name])
+    options = options or RenderOptions()
+    if hasattr(module, "write_report"):
+        module.write_report(results, options, sink)
+    else:
+        sink(module.render_report(results, options))
+
+
+def write_atomic(path: str, text) -> None:
     """Write ``text`` to ``path`` through a temporary file in the same directory and a rename.
+
+    ``text``: a str, or a function that writes the text by calling the sink it is given (write_report).
 
     A reader never sees a half-written report, and a failed write (OSError) leaves
     any earlier file at ``path`` as it was. A target that exists and is not a regular
@@ -65,7 +79,10 @@ def write_atomic(path: str, text: str) -> None:
         os.umask(umask)
         os.fchmod(fd, 0o666 & ~umask)  # the permissions a newly created file gets, not mkstemp's 0600
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
-            handle.write(text)
+            if isinstance(text, str):
+                handle.write(text)
+            else:
+                text(handle.write)
             handle.flush()
             os.fsync(handle.fileno())
         os.replace(temporary, target)

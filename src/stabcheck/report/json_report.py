@@ -107,7 +107,7 @@ def check_dict(check) -> dict:
     }
 
 
-def condition_dict(result) -> dict:
+def condition_dict(result, lazy: bool = False) -> dict:
     analysis = result.analysis
     c = analysis.condition
     unidentified = []
@@ -119,7 +119,7 @@ def condition_dict(result) -> dict:
     if envelope is not None:
         from stabcheck.report.points_json import envelope_dict
 
-        out.update(envelope_dict(envelope))
+        out.update(envelope_dict(envelope, lazy))
         if envelope.warning:
             out["warnings"].append(envelope.warning)
     return out
@@ -180,8 +180,9 @@ def json_report(results, profile: str = "notes") -> dict:
     return json_safe(document(results, profile))
 
 
-def document(results, profile: str = "notes") -> dict:
-    """The JSON document of SPEC section 4.2 as a value, strings as the files and results give them."""
+def document(results, profile: str = "notes", lazy: bool = False) -> dict:
+    """The JSON document of SPEC section 4.2 as a value, strings as the files and results give them; ``lazy``:
+    grid points as report.json_text.Items, built as they are written."""
     files = []
     for r in results:
         files.append({
@@ -190,7 +191,7 @@ def document(results, profile: str = "notes") -> dict:
             "units": r.aircraft.units if r.aircraft else None,
             "passed": r.passed,
             "error": error_dict(r.error) if r.error else (crash_dict(r) if r.crash else None),
-            "conditions": [condition_dict(c) for c in r.conditions],
+            "conditions": [condition_dict(c, lazy) for c in r.conditions],
         })  # fmt: skip
     return {
         "schema": SCHEMA,
@@ -208,3 +209,12 @@ def render_report(results, options) -> str:
     from stabcheck.report.json_text import dumps
 
     return dumps(document(results, options.profile)) + "\n"
+
+
+def write_report(results, options, sink) -> None:
+    """The JSON document written to ``sink`` piece by piece (report.json_text.dump), each swept condition's grid
+    points built part by part as they are written; the same text as render_report."""
+    from stabcheck.report.json_text import dump
+
+    dump(document(results, options.profile, lazy=True), sink)
+    sink("\n")

@@ -63,8 +63,33 @@ def _scalar(o) -> str:
     return json.dumps(o)  # raises json's own TypeError for an object it cannot encode
 
 
+class Items:
+    """A JSON array whose ``count`` items ``make()`` yields when it is written (a swept condition's grid points,
+    built part by part): ``dump`` never holds more than one part's records and the text written since the
+    last flush."""
+
+    def __init__(self, make, count: int):
+        self.make, self.count = make, count
+
+    def __len__(self) -> int:
+        return self.count
+
+    def __iter__(self):
+        return iter(self.make())
+
+
+FLUSH = 1 << 16  # text pieces held before they are handed to the sink
+
+
 def dumps(value, indent: int = 2) -> str:
-    """``value`` (dicts, lists, tuples, strings, numbers, booleans, None) as indented JSON text."""
+    """``value`` (dicts, lists, tuples, strings, numbers, booleans, None, Items) as indented JSON text."""
+    pieces: list[str] = []
+    dump(value, pieces.append, indent)
+    return "".join(pieces)
+
+
+def dump(value, sink, indent: int = 2) -> None:
+    """Write ``value`` as indented JSON text to ``sink`` (called with pieces of text, in order)."""
     pads = ["\n" + " " * (indent * level) for level in range(16)]
     keys: dict = {}
     plain = {None: "null", True: "true", False: "false"}
@@ -103,6 +128,24 @@ def dumps(value, indent: int = 2) -> str:
                 write(x, level + 1)
             put(pads[level])
             put("}")
+        elif t is Items:
+            if not len(v):
+                put("[]")
+                return
+            if level + 1 >= len(pads):
+                pads.append("\n" + " " * (indent * len(pads)))
+            first = pads[level + 1]
+            inner = "," + first
+            put("[")
+            for x in v:
+                put(first)
+                first = inner
+                write(x, level + 1)
+                if len(out) > FLUSH:
+                    sink("".join(out))
+                    out.clear()
+            put(pads[level])
+            put("]")
         elif t is list or t is tuple or isinstance(v, (list, tuple)):
             if not v:
                 put("[]")
@@ -122,4 +165,4 @@ def dumps(value, indent: int = 2) -> str:
             put(_scalar(v))
 
     write(value, 0)
-    return "".join(out)
+    sink("".join(out))

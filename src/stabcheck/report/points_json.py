@@ -108,8 +108,14 @@ def column_point_dicts(part) -> list[dict]:
     return out
 
 
-def envelope_dict(envelope) -> dict:
-    """The keys a swept or uncertain condition adds to its record."""
+def _point_records(envelope):
+    for part in envelope.points.parts:
+        yield from column_point_dicts(part) if hasattr(part, "mode_columns") else map(point_dict, part.points)
+
+
+def envelope_dict(envelope, lazy: bool = False) -> dict:
+    """The keys a swept or uncertain condition adds to its record; ``lazy``: the points as a
+    report.json_text.Items that builds their records part by part as they are written."""
     out: dict = {"sweep": {path: list(values) for path, values in envelope.axes}}
     if envelope.parameters:
         out["uncertainty"] = {"parameters": list(envelope.parameters), "samples": envelope.samples,
@@ -117,6 +123,10 @@ def envelope_dict(envelope) -> dict:
                               "worst_case": envelope.worst_case,
                               "redrawn": sum(p.redrawn for p in envelope.points)}  # fmt: skip
     out["points_passed"] = envelope.passed
-    out["points"] = [record for part in envelope.points.parts for record in
-                     (column_point_dicts(part) if hasattr(part, "mode_columns") else map(point_dict, part.points))]
+    if lazy:
+        from stabcheck.report.json_text import Items
+
+        out["points"] = Items(lambda: _point_records(envelope), len(envelope.points))
+    else:
+        out["points"] = list(_point_records(envelope))
     return out

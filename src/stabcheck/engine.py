@@ -3,117 +3,52 @@
 One bad file never stops the others: its InputError (or an internal error met while checking it) is
 kept in its FileResult.
 
-The unit of work is a stack of conditions (physics.stack.ConditionStack), cut into chunks
-(``chunk`` conditions, default physics.stack.CHUNK) so memory does not grow with N; ``jobs``
-spreads the chunks over processes (1: in this process; 0: every core), results in order.
-
-Batch API, for envelopes, Monte Carlo and maps:
-
-- ``check_conditions(conditions, config, grading, chunk=, jobs=) -> list[ConditionResult]``:
-  model.FlightCondition objects in, per-condition results out. Each ConditionResult is a view:
-  its ``analysis`` (physics.analysis.ConditionAnalysis) and ``checks`` (rules.Check, with
-  messages) are built from the arrays when first read.
-- ``evaluate_stack(stack, config, grading, chunk=, jobs=) -> StackResult``: arrays only, no
-  Python object per condition: per rule ``passed`` (int8: 1 pass, 0 fail, -1 not evaluated),
-  ``value``, ``limit``, ``margin`` (float, NaN for none), ``level`` (int8, 0 for none); per mode
-  its characteristics (``found``, ``sigma``, ``natural_frequency``, ``damping_ratio``,
-  ``period``, ``time_to_half``, ``time_to_double``, ``time_constant``; NaN where not
-  applicable); ``failed`` rows whose equations could not be solved or overflowed.
-- ``evaluate_chunks(stacks, config, grading, jobs=)``: the same, one StackResult per given
-  chunk, as an iterator, so a caller that reduces as it goes (pass counts, least margins)
-  holds one chunk at a time.
-
-``grading`` is a rules.Grading (the same for every condition), a sequence of them (one per
-condition) or a rules.GradingStack.
+The conditions of a file are checked by batch.py (stacks cut into chunks, ``jobs`` processes); its
+batch API (``check_conditions``, ``check_chunks``, ``evaluate_stack``, ``evaluate_chunks``,
+``ConditionResult``, ``StackResult``, ``CheckedChunk``, ``CHARACTERISTICS``) is importable from here too.
 """
 
 from __future__ import annotations
 
-import os
-from collections.abc import Iterable, Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
-import numpy as np
-
+from stabcheck.batch import (
+    CHARACTERISTICS,
+    CheckedChunk,
+    ConditionResult,
+    StackResult,
+    check_chunks,
+    check_conditions,
+    evaluate_chunks,
+    evaluate_stack,
+)
 from stabcheck.config import Config, default_config
 from stabcheck.io.aircraft_file import STDIN_NAME, InputError, load_file, load_stdin
 from stabcheck.io.problems import Problem
 from stabcheck.io.walk import STDIN, WalkResult, expand_paths
 from stabcheck.model import Aircraft
-from stabcheck.physics.analysis import ConditionAnalysis
-from stabcheck.physics.stack import CHUNK, ConditionStack, StackAnalysis, analyse_stack, chunks
-from stabcheck.rules import REGISTRY, Check, Grading, GradingStack, checks_of, evaluate_rules, needs
-from stabcheck.vocabulary import ALL_MODE_NAMES, CATEGORIES, CLASSES, DEFAULT_PROFILE, WORSE_THAN_3
+from stabcheck.physics.stack import CHUNK
+from stabcheck.rules import REGISTRY, Grading, needs
+from stabcheck.vocabulary import CATEGORIES, CLASSES, DEFAULT_PROFILE
 
-
-class ConditionResult:
-    """One flight condition, analysed and checked: ``analysis`` (modes, exact and asymptotic) and ``checks``.
-
-    A view of one row of a checked chunk: ``analysis`` and ``checks`` (with their messages) are
-    built from the arrays when first read. ``failure``: why the row could not be checked (its
-    equations cannot be solved, or a number overflowed), else None. ``envelope``: the
-    envelope.results.EnvelopeResult of a swept or uncertain condition (SPEC section 5), else None.
-    """
-
-    __slots__ = ("_analysis", "_checks", "_source", "envelope", "failure")
-
-    def __init__(self, analysis: ConditionAnalysis | None = None, checks: tuple | None = None, envelope=None, *,
-                 source=None, failure: str | None = None):  # fmt: skip
-        self._analysis, self._checks, self._source, self.failure = analysis, checks, source, failure
-        self.envelope = envelope
-
-    def __reduce__(self):
-        return (_materialised, (self.analysis, self.checks, self.failure, self.envelope))
-
-    @property
-    def analysis(self) -> ConditionAnalysis:
-        if self._analysis is None:
-            checked, i = self._source
-            self._analysis = checked.analysis.view(i)
-        return self._analysis
-
-    @property
-    def checks(self) -> tuple:
-        if self._checks is None:
-            checked, i = self._source
-            self._checks = tuple(checks_of(checked.verdicts, i, self.analysis, checked.config,
-                                           checked.grading.row(i)))  # fmt: skip
-        return self._checks
-
-    @property
-    def name(self) -> str:
-        return self.analysis.condition.name
-
-    @property
-    def modes(self) -> dict:
-        """Mode name (vocabulary.MODE_NAMES, EXTRA_MODE_NAMES) -> physics.analysis.ModeResult."""
-        return self.analysis.modes
-
-    @property
-    def failed(self) -> list[Check]:
-        return [c for c in self.checks if c.passed is False]
-
-    @property
-    def passed(self) -> bool:
-        """Every check passed and, for a swept or uncertain condition, every grid point passed (SPEC section 5)."""
-        return not self.failed and (self.envelope is None or self.envelope.passed)
-
-    @property
-    def level(self) -> int | None:
-        """The worst MIL-F-8785C Level of the graded checks (4: worse than Level 3), None when none is graded.
-
-        A failed check that carries no Level (a mode not identified or not judged) makes the level 4."""
-        levels = [c.level for c in self.checks if c.level is not None]
-        if not levels:
-            return None
-        if any(c.passed is False and c.level is None for c in self.checks):
-            return WORSE_THAN_3  # a failed check without a Level (e.g. a mode not identified) is never the best
-        return max(levels)
-
-
-def _materialised(analysis, checks, failure, envelope=None):
-    return ConditionResult(analysis, checks, envelope, failure=failure)
-
+# Files -> results here; the batch API of batch.py as well (callers and tests use engine.check_conditions etc.).
+__all__ = [
+    "CHARACTERISTICS",
+    "CheckedChunk",
+    "ConditionResult",
+    "FileResult",
+    "Report",
+    "StackResult",
+    "check_chunks",
+    "check_conditions",
+    "check_file",
+    "check_paths",
+    "check_walk",
+    "evaluate_chunks",
+    "evaluate_stack",
+    "exit_code",
+    "missing_inputs",
+]
 
 @dataclass(frozen=True)
 class FileResult:
@@ -165,160 +100,6 @@ def check_file(path: str, profile: str = DEFAULT_PROFILE, config: Config | None 
 
             result.envelope = evaluate_envelope(name, condition, config, grading, envelope_options)
     return FileResult(name, aircraft, tuple(results))
-
-
-@dataclass
-class CheckedChunk:
-    """One chunk, analysed and checked: its StackAnalysis, every rule's Verdicts, the configuration and grading."""
-
-    start: int
-    analysis: StackAnalysis
-    verdicts: list
-    config: Config
-    grading: GradingStack
-
-
-def _grading_stack(grading, n: int, config: Config) -> GradingStack:
-    if isinstance(grading, GradingStack):
-        return grading
-    if grading is None or isinstance(grading, Grading):
-        one = grading or Grading(required_level=config.required_level)
-        return GradingStack(np.full(n, CLASSES.index(one.aircraft_class) if one.aircraft_class in CLASSES else -1),
-                            np.full(n, CATEGORIES.index(one.category) if one.category in CATEGORIES else -1),
-                            one.required_level)  # fmt: skip
-    return GradingStack.of(list(grading))
-
-
-def _take(grading: GradingStack, start: int, stop: int) -> GradingStack:
-    return GradingStack(grading.aircraft_class[start:stop], grading.category[start:stop], grading.required_level)
-
-
-def _check_chunk(stack: ConditionStack, config: Config, grading: GradingStack, start: int = 0,
-                 keep_vectors: bool = True) -> CheckedChunk:  # fmt: skip
-    """Analyse and check one chunk (in this process or a worker)."""
-    analysis, _, verdicts = _analyse_and_evaluate(stack, config, grading, keep_vectors)
-    return CheckedChunk(start, analysis, verdicts, config, grading)
-
-
-def _analyse_and_evaluate(stack: ConditionStack, config: Config, grading: GradingStack, keep_vectors: bool):
-    """(StackAnalysis, its RuleInputs, every rule's Verdicts) of one chunk."""
-    with np.errstate(all="ignore"):
-        analysis = analyse_stack(stack, keep_vectors=keep_vectors)
-        inputs = analysis.rule_inputs()
-        verdicts = evaluate_rules(inputs, config, grading)
-    return analysis, inputs, verdicts
-
-
-def _workers(jobs: int) -> int:
-    return os.cpu_count() or 1 if jobs == 0 else max(int(jobs), 1)
-
-
-def _ordered(function, tasks: Iterable[tuple], jobs: int) -> Iterator:
-    """function(*task) for each task, in order; ``jobs`` > 1 runs them in that many processes, at most two
-    tasks per process in flight (so the inputs waiting for a worker do not grow with N)."""
-    workers = _workers(jobs)
-    if workers == 1:
-        for task in tasks:
-            yield function(*task)
-        return
-    from collections import deque
-    from concurrent.futures import ProcessPoolExecutor
-
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        pending: deque = deque()
-        for task in tasks:
-            pending.append(pool.submit(function, *task))
-            if len(pending) >= 2 * workers:
-                yield pending.popleft().result()
-        while pending:
-            yield pending.popleft().result()
-
-
-def check_chunks(stack: ConditionStack, config: Config, grading=None, chunk: int = CHUNK, jobs: int = 1,
-                 keep_vectors: bool = True) -> Iterator[CheckedChunk]:  # fmt: skip
-    """Every chunk of ``stack``, analysed and checked, in order."""
-    grades = _grading_stack(grading, stack.n, config)
-    tasks = ((stack.take(a, b), config, _take(grades, a, b), a, keep_vectors) for a, b in chunks(stack.n, chunk))
-    yield from _ordered(_check_chunk, tasks, jobs)
-
-
-def check_conditions(conditions, config: Config | None = None, grading=None, chunk: int = CHUNK,
-                     jobs: int = 1) -> list[ConditionResult]:  # fmt: skip
-    """Analyse and check model.FlightCondition objects as stacks; one ConditionResult view per condition, in
-    order (``failure`` set on a row whose equations cannot be solved or overflow; it affects no other row)."""
-    config = config or default_config()
-    stack = ConditionStack.from_conditions(conditions)
-    out = []
-    for checked in check_chunks(stack, config, grading, chunk, jobs):
-        for i in range(checked.analysis.n):
-            out.append(ConditionResult(source=(checked, i), failure=checked.analysis.failure(i)))
-    return out
-
-
-CHARACTERISTICS = ("sigma", "natural_frequency", "damping_ratio", "period", "time_to_half", "time_to_double",
-                   "time_constant")  # fmt: skip
-
-
-@dataclass
-class StackResult:
-    """Arrays of N checked conditions (see the module docstring); ``failures`` row -> why it failed."""
-
-    n: int
-    failed: np.ndarray
-    checks: dict
-    modes: dict
-    failures: dict = field(default_factory=dict)
-
-    @property
-    def passed(self) -> np.ndarray:
-        """(N,) bool: the row was checked and no evaluated rule failed."""
-        if not self.checks:
-            return ~self.failed
-        return ~self.failed & np.all(np.stack([c["passed"] != 0 for c in self.checks.values()]), axis=0)
-
-    @classmethod
-    def concatenate(cls, parts: list) -> StackResult:
-        if len(parts) == 1:
-            return parts[0]
-        offsets = np.cumsum([0] + [p.n for p in parts])
-        failures = {int(k + o): v for p, o in zip(parts, offsets, strict=False) for k, v in p.failures.items()}
-        return cls(int(offsets[-1]), np.concatenate([p.failed for p in parts]),
-                   {r: {k: np.concatenate([p.checks[r][k] for p in parts]) for k in parts[0].checks[r]}
-                    for r in parts[0].checks},
-                   {m: {k: np.concatenate([p.modes[m][k] for p in parts]) for k in parts[0].modes[m]}
-                    for m in parts[0].modes}, failures)  # fmt: skip
-
-
-def _arrays_of_chunk(stack: ConditionStack, config: Config, grading: GradingStack) -> StackResult:
-    sa, inputs, verdicts = _analyse_and_evaluate(stack, config, grading, keep_vectors=False)
-    checks = {v.rule_id: {"passed": v.passed, "value": v.value, "limit": v.limit, "margin": v.margin,
-                          "level": v.level} for v in verdicts}  # fmt: skip
-    modes = {}
-    for name in ALL_MODE_NAMES:
-        m = inputs.modes[name]
-        modes[name] = {"found": m.found, **{k: m.chars[k] for k in CHARACTERISTICS}}
-    failures = {i: sa.failure(i) for i in (*sa.errors, *sa.non_finite)}
-    return StackResult(sa.n, sa.error, checks, modes, failures)
-
-
-def evaluate_chunks(stacks: Iterable[ConditionStack], config: Config | None = None, grading=None,
-                    jobs: int = 1) -> Iterator[StackResult]:  # fmt: skip
-    """One StackResult per given stack (chunk), in order; ``grading``: a Grading (or None) for every row."""
-    config = config or default_config()
-    tasks = ((stack, config, _grading_stack(grading, stack.n, config)) for stack in stacks)
-    yield from _ordered(_arrays_of_chunk, tasks, jobs)
-
-
-def evaluate_stack(stack: ConditionStack, config: Config | None = None, grading=None, chunk: int = CHUNK,
-                   jobs: int = 1) -> StackResult:  # fmt: skip
-    """Arrays only (see the module docstring): every rule's verdicts and every mode's characteristics."""
-    config = config or default_config()
-    grades = _grading_stack(grading, stack.n, config)
-    tasks = ((stack.take(a, b), config, _take(grades, a, b)) for a, b in chunks(stack.n, chunk))
-    parts = list(_ordered(_arrays_of_chunk, tasks, jobs))
-    if not parts:
-        return StackResult(0, np.zeros(0, bool), {}, {})
-    return StackResult.concatenate(parts)
 
 
 def missing_inputs(aircraft: Aircraft, config: Config, aircraft_class=None, category=None) -> list[Problem]:

@@ -17,7 +17,9 @@ import yaml
 from stabcheck.io.aircraft_file import load_text
 from stabcheck.physics.analysis import analyse
 from stabcheck.physics.characteristics import is_real
-from stabcheck.physics.identify import CONTENT_WINDOWS, MODE_NAMES, content_fractions, identify_lateral
+from stabcheck.physics.content import CONTENT_WINDOWS, content_fractions
+from stabcheck.physics.mode_codes import MODE_NAMES
+from stabcheck.physics.readings import identify_lateral
 from stabcheck.physics.shapes import lateral_scales, longitudinal_scales
 from stabcheck.rules import run_profile
 from tests.conftest import nonempty
@@ -180,3 +182,23 @@ def test_content_weighs_but_does_not_veto_the_only_reading():
     result = identify_lateral(roots, vectors, asymptotic, np.ones(4))
     assert result.unidentified == ()
     assert result.modes == {"dutch_roll": (0, 1), "roll_subsidence": (2,), "spiral": (3,)}
+
+
+def test_mode_codes_index_the_vocabulary_names_in_their_fixed_order():
+    # The naming arrays hold a mode as its index into MODE_NAMES (and a word as its index into WORDS): the order
+    # is part of what the arrays mean, so it is written out here, independently of physics/mode_codes.py.
+    from stabcheck import vocabulary
+    from stabcheck.physics import mode_codes
+
+    assert MODE_NAMES == ("phugoid", "short_period", "third_oscillatory", "dutch_roll", "roll_subsidence", "spiral",
+                          "roll_spiral")  # fmt: skip
+    for code, name in ((mode_codes.PHUGOID, vocabulary.PHUGOID), (mode_codes.SHORT_PERIOD, vocabulary.SHORT_PERIOD),
+                       (mode_codes.THIRD_OSCILLATORY, vocabulary.THIRD_OSCILLATORY),
+                       (mode_codes.DUTCH_ROLL, vocabulary.DUTCH_ROLL),
+                       (mode_codes.ROLL_SUBSIDENCE, vocabulary.ROLL_SUBSIDENCE), (mode_codes.SPIRAL, vocabulary.SPIRAL),
+                       (mode_codes.ROLL_SPIRAL, vocabulary.ROLL_SPIRAL)):  # fmt: skip
+        assert MODE_NAMES[code] == name
+    assert set(MODE_NAMES) == set(vocabulary.ALL_MODE_NAMES)
+    assert mode_codes.WORDS == ("normal", "split", "overdamped", "third-oscillatory", "divergent", "roll-spiral",
+                                "near-repeated", "unidentified")  # fmt: skip
+    assert mode_codes.WORDS[mode_codes.NEAR_REPEATED_WORD] == "near-repeated"

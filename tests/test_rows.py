@@ -56,17 +56,17 @@ def test_greatest(rng):
 
 
 def test_partners_equal_the_argmin_over_the_distance_table(rng):
-    # identify._partners reads six distinct entries of the (N, 4, 4) table; the expected pairing is numpy's
+    # pairs.partners reads six distinct entries of the (N, 4, 4) table; the expected pairing is numpy's
     # argmin over the whole table (first on a tie), on roots drawn from few values so ties, repeated roots,
     # real roots and non-finite parts are frequent.
-    from stabcheck.physics import identify
+    from stabcheck.physics import pairs
 
     n = 50_000
     re = rng.choice([-1.0, -0.5, 0.0, 0.5, 2.0, np.nan, np.inf], (n, 4), p=[0.3, 0.2, 0.1, 0.2, 0.18, 0.01, 0.01])
     im = rng.choice([0.0, 1.0, -1.0, 2.0, -2.0, 1e-12, np.inf], (n, 4), p=[0.3, 0.2, 0.2, 0.1, 0.1, 0.05, 0.05])
     with np.errstate(invalid="ignore"):
         z = re + 1j * im
-        real = np.abs(z.imag) <= identify.REAL_TOLERANCE * np.abs(z)
+        real = np.abs(z.imag) <= pairs.REAL_TOLERANCE * np.abs(z)
         distance = np.abs(z[:, None, :] - np.conj(z)[:, :, None])
     blocked = real[:, :, None] | real[:, None, :] | np.eye(4, dtype=bool)[None]
     distance = np.where(blocked | ~np.isfinite(distance), np.inf, distance)
@@ -74,7 +74,7 @@ def test_partners_equal_the_argmin_over_the_distance_table(rng):
     mutual = np.take_along_axis(partner, np.clip(partner, 0, None), axis=1) == np.arange(4)[None]
     expected = np.where(mutual & (partner >= 0), partner, -1)
     with np.errstate(invalid="ignore"):
-        assert np.array_equal(identify._partners(z), expected)
+        assert np.array_equal(pairs.partners(z), expected)
 
 
 @pytest.mark.parametrize("k", [1, 2])

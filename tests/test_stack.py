@@ -26,7 +26,8 @@ import stabcheck
 from stabcheck import engine
 from stabcheck.config import default_config, load_config
 from stabcheck.io.aircraft_file import load_file
-from stabcheck.physics.stack import ConditionStack, analyse_stack, python_quotient
+from stabcheck.physics.motion_stack import python_quotient
+from stabcheck.physics.stack import ConditionStack, analyse_stack
 from stabcheck.report.json_report import condition_dict
 from stabcheck.rules import Grading
 

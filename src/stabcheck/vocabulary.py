@@ -37,6 +37,9 @@ COUPLED = {
     frozenset((ROLL_SUBSIDENCE, SPIRAL)): ROLL_SPIRAL,
 }
 ALL_MODE_NAMES = MODE_NAMES + EXTRA_MODE_NAMES
+# The identification word of a mode (SPEC sections 1.6 and 4.2: ``modes.X.identification``).
+IDENTIFICATION_WORDS = ("normal", "split", "overdamped", "third-oscillatory", "divergent", "roll-spiral",
+                        "near-repeated", "unidentified")  # fmt: skip
 
 MOTION_OF = {
     PHUGOID: LONGITUDINAL,

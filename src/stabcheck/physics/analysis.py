@@ -14,9 +14,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from stabcheck.model import FlightCondition, InputWarning
-from stabcheck.physics import identify, shapes, stack
+from stabcheck.physics import asymptotic, shapes, stack
 from stabcheck.physics.characteristics import Characteristics, characteristics_row
-from stabcheck.vocabulary import EXTRA_MODE_NAMES
+from stabcheck.physics.motion_stack import MotionStack
+from stabcheck.physics.readings import Assignment
+from stabcheck.vocabulary import EXTRA_MODE_NAMES, LATERAL, LONGITUDINAL, MODES_OF, ROLL_SPIRAL
 
 # (key, sign that is suspicious, what it means); judged on stability-axis values (SPEC section 2).
 SIGN_WARNINGS = (
@@ -104,22 +106,22 @@ def _optional(x) -> float | None:
 
 
 def _asymptotic_view(arrays: dict | None, i: int) -> AsymptoticResult:
-    """Row i of a mode's asymptotic arrays (physics.stack._asymptotic_arrays) as an AsymptoticResult."""
+    """Row i of a mode's asymptotic arrays (physics.asymptotic.asymptotic_arrays) as an AsymptoticResult."""
     if arrays is None:
-        return AsymptoticResult(None, reason=stack.NO_APPROXIMATION)
+        return AsymptoticResult(None, reason=asymptotic.NO_APPROXIMATION)
     if not arrays["defined"][i]:
-        return AsymptoticResult(None, reason=arrays["reason"] or stack.UNDEFINED)
+        return AsymptoticResult(None, reason=arrays["reason"] or asymptotic.UNDEFINED)
     frequency = _optional(arrays["frequency"][i])
     reason = None if frequency is not None or not arrays["formula"] else arrays["reason"]
     return AsymptoticResult(characteristics_row(arrays["chars"], i), frequency, _optional(arrays["damping"][i]),
                             _optional(arrays["error"][i]), reason)  # fmt: skip
 
 
-def _mode_views(sa: stack.StackAnalysis, motion: stack.MotionStack, i: int, V: float, length: float,
-                assignment: identify.Assignment) -> dict:
+def _mode_views(sa: stack.StackAnalysis, motion: MotionStack, i: int, V: float, length: float,
+                assignment: Assignment) -> dict:
     """ModeResult per mode of one motion in row i, with identification, ambiguity and shape."""
     out = {}
-    names = identify.LONGITUDINAL_MODES if motion.motion == "longitudinal" else identify.LATERAL_MODES
+    names = MODES_OF[motion.motion]
     roots = tuple(complex(z) for z in motion.roots[i])
     vectors = None if motion.stability_vectors is None else motion.stability_vectors[i]
     for name in names + tuple(n for n in EXTRA_MODE_NAMES if n in assignment.modes):
@@ -145,8 +147,8 @@ def condition_view(sa: stack.StackAnalysis, i: int) -> ConditionAnalysis:
     modes: dict = {}
     motions: dict[str, MotionResult | None] = {}
     for motion_name, keys, _extra, length in (
-        ("longitudinal", stack.LONGITUDINAL_PARAMETERS, ("B",), c.reference.c),
-        ("lateral", stack.LATERAL_PARAMETERS, ("A", "C", "E"), c.reference.b),
+        (LONGITUDINAL, stack.LONGITUDINAL_PARAMETERS, ("B",), c.reference.c),
+        (LATERAL, stack.LATERAL_PARAMETERS, ("A", "C", "E"), c.reference.b),
     ):  # fmt: skip
         motion = sa.motions.get(motion_name)
         if motion is None or not motion.present[i]:
@@ -154,7 +156,7 @@ def condition_view(sa: stack.StackAnalysis, i: int) -> ConditionAnalysis:
             continue
         for k in motion.stability_keys:
             stability[k] = float(sa.stability[k][i])
-        if motion_name == "longitudinal":
+        if motion_name == LONGITUDINAL:
             stability["B"] = c.mass.B
         nd.update({k: float(sa.nondimensional[k][i]) for k in keys})
         assignment = motion.assignment.assignment(i)
@@ -163,14 +165,14 @@ def condition_view(sa: stack.StackAnalysis, i: int) -> ConditionAnalysis:
                                             assignment.unidentified, assignment.note)  # fmt: skip
         modes.update(_mode_views(sa, motion, i, c.V, length, assignment))
     warnings = []
-    if "roll_spiral" in modes and modes["roll_spiral"].exact is not None:
+    if ROLL_SPIRAL in modes and modes[ROLL_SPIRAL].exact is not None:
         warnings.append(InputWarning("roll–spiral oscillation present: roll-subsidence-stable and "
                                      "spiral-time-to-double judge the coupled pair (SPEC 1.6)"))
     warnings.extend(c.warnings)
     for key, sign, text in SIGN_WARNINGS:
         if key in stability and stability[key] * sign > 0:
             warnings.append(_sign_warning(c, key, text, stability[key]))
-    return ConditionAnalysis(c, t_star, nd, stability, modes, motions["longitudinal"], motions["lateral"],
+    return ConditionAnalysis(c, t_star, nd, stability, modes, motions[LONGITUDINAL], motions[LATERAL],
                              tuple(warnings))  # fmt: skip
 
 

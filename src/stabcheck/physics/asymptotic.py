@@ -2,7 +2,9 @@
 
 Each function takes non-dimensional parameters (nondimensional.py), arrays
 allowed, and returns non-dimensional roots Lambda = lambda t*. Where a formula
-is undefined the value is NaN; ``describe`` turns that into a reason.
+is undefined the value is NaN; ``REASONS`` says why, per mode. ``asymptotic_arrays`` turns one mode's
+roots into what the analysis keeps of them: dimensional roots, characteristics, the error against the
+exact roots.
 
 References
 ----------
@@ -15,6 +17,9 @@ misprints corrected as listed in SPEC section 1.3.
 from __future__ import annotations
 
 import numpy as np
+
+from stabcheck.physics.characteristics import characteristics_stack
+from stabcheck.vocabulary import DUTCH_ROLL, PHUGOID, ROLL_SPIRAL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
 
 
 def quadratic_roots(a, b, c):
@@ -113,3 +118,64 @@ def spiral(lv, lp, lr, nv, np_, nr, c_, CL):
     with np.errstate(all="ignore"):
         value = -(CL / 2) * (lv * nr - lr * nv) / denominator
     return np.where(denominator != 0, value, np.nan)
+
+
+# --- one mode's approximation in N conditions, as physics.stack keeps it -----------------------------------------
+
+# Asymptotic reasons, per mode (SPEC 1.3), as the report prints them.
+REASONS = {
+    PHUGOID: "Omega_ph = (-zu CL/2)^(1/2) needs -zu CL > 0; the quadratic's real roots are shown",
+    SHORT_PERIOD: "Omega_sp needs mu_c(-mw) + mq zw > 0; the quadratic's real roots are shown",
+    DUTCH_ROLL: "Omega_dr = (mu_s nv/c)^(1/2) needs nv > 0; the real roots are shown",
+    ROLL_SUBSIDENCE: "eq. 12 is undefined: nv = 0",
+    SPIRAL: "eq. 13 is undefined: (-lp) nv + (-lv)(c CL/2 - np) = 0",
+    ROLL_SPIRAL: "the roll-spiral quadratic is undefined: nv = 0",
+}
+UNDEFINED = "the formula is undefined for these derivatives"
+NO_APPROXIMATION = "the notes give no approximation"
+
+
+def _divide(roots_nd: np.ndarray, t_star: np.ndarray) -> np.ndarray:
+    """lambda = Lambda / t*, part by part (as Python divides a complex by a float). [1/s]"""
+    with np.errstate(all="ignore"):
+        return (roots_nd.real / t_star[:, None]) + 1j * (roots_nd.imag / t_star[:, None])
+
+
+def asymptotic_arrays(roots_nd, t_star, exact: dict | None, omega=None, zeta=None, reason: str = "") -> dict:
+    """The notes' approximation to one mode in N conditions (physics.analysis.AsymptoticResult as arrays).
+
+    ``defined`` (N,) the roots are finite; ``chars`` characteristics of the approximate roots;
+    ``frequency`` omega/t* [rad/s] and ``damping`` [-] (NaN when not given or not finite);
+    ``error`` |lambda_a - lambda| / |lambda| of the governing roots (NaN when not known).
+    """
+    roots_nd = np.asarray(roots_nd, complex)
+    roots_nd = roots_nd.reshape(len(t_star), -1)
+    roots = _divide(roots_nd, t_star)
+    defined = np.all(np.isfinite(roots.real) & np.isfinite(roots.imag), axis=1)
+    chars = characteristics_stack(np.where(defined[:, None], roots, -1.0))
+    n = len(t_star)
+    error = np.full(n, np.nan)
+    if exact is not None:
+        e, k = exact["eigenvalues"], exact["count"]
+        # target: the exact root with the largest (Im, Re), the first on a tie
+        take_second = (k >= 2) & ((e[:, 1].imag > e[:, 0].imag) | ((e[:, 1].imag == e[:, 0].imag)
+                                                                   & (e[:, 1].real > e[:, 0].real)))  # fmt: skip
+        target = np.where(take_second, e[:, 1], e[:, 0])
+        a, m = chars["eigenvalues"], chars["count"]
+        with np.errstate(invalid="ignore"):
+            d = a - target[:, None]
+            distance = np.hypot(d.real, d.imag)
+            second = (m >= 2) & (distance[:, 1] < distance[:, 0])
+            nearest = np.where(second, a[:, 1], a[:, 0])
+            scale = np.hypot(target.real, target.imag)
+            gap = nearest - target
+            value = np.hypot(gap.real, gap.imag) / np.where(scale > 0, scale, 1.0)
+        error = np.where(defined & (k > 0) & (scale > 0), value, np.nan)
+    with np.errstate(all="ignore"):
+        frequency = np.full(n, np.nan) if omega is None else np.asarray(omega, float) / t_star
+        damping = np.full(n, np.nan) if zeta is None else np.broadcast_to(np.asarray(zeta, float), (n,))
+    frequency = np.where(np.isfinite(frequency), frequency, np.nan)
+    damping = np.where(np.isfinite(damping), damping, np.nan)
+    # reason shown: undefined roots; or a formula's frequency that is not defined
+    return {"defined": defined, "chars": chars, "frequency": frequency, "damping": damping, "error": error,
+            "formula": omega is not None, "reason": reason}  # fmt: skip

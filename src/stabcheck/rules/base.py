@@ -1,7 +1,7 @@
 """The Rule declaration, what every rule returns (Check), and what rules share, on stacks of conditions.
 
 A rule judges N conditions at once: ``evaluate_stack(inputs, rule, options, grading) -> Verdicts``
-reads the arrays of physics.stack.RuleInputs and returns per-condition arrays (passed, value,
+reads the arrays of physics.rule_inputs.RuleInputs and returns per-condition arrays (passed, value,
 limit, margin, Level, and a ``case`` code saying which message applies); ``message(verdicts, i,
 analysis, options, grading)`` writes the message of one row, only when a report asks for it.
 ``Rule.evaluate(analysis, ...)`` is the same on a stack of one, for one analysed condition.
@@ -58,7 +58,7 @@ class Rule:
 
     def evaluate(self, analysis, rule: Rule | None = None, options: dict | None = None, grading=None) -> Check:
         """The Check of one analysed condition (a stack of one)."""
-        from stabcheck.physics.stack import RuleInputs
+        from stabcheck.physics.rule_inputs import RuleInputs
         from stabcheck.rules.mil.levels import GradingStack
 
         inputs = RuleInputs.from_analyses([analysis])

@@ -49,7 +49,7 @@ CLASS_III = 3  # index of "III" in vocabulary.CLASSES
 
 def roll_to_sideslip(analysis, mode=None) -> float | None:
     """|phi/beta|_d [rad/rad] of an analysis' Dutch roll, from its mode shape or its eigenvector; None if unknown."""
-    from stabcheck.physics.stack import _roll_to_sideslip
+    from stabcheck.physics.rule_inputs import _roll_to_sideslip
 
     value = _roll_to_sideslip(analysis)
     return None if np.isnan(value) else float(value)

@@ -159,7 +159,7 @@ THIRD_PREFIX = "third oscillatory pair (short period joined with the phugoid): "
 def frequency_and_damping(characteristics) -> tuple[float | None, float | None]:
     """omega_n [rad/s] and zeta [-] of one mode's physics.characteristics.Characteristics (None where there is
     no second-order form): rules.base.frequency_and_damping on a stack of one."""
-    from stabcheck.physics.stack import RuleInputs
+    from stabcheck.physics.rule_inputs import RuleInputs
     from stabcheck.rules.base import frequency_and_damping as on_arrays
     from stabcheck.rules.base import number
 

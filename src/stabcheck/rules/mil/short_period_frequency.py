@@ -38,7 +38,7 @@ n/alpha - minimum [g/rad] instead; a divergent short period: -max Re(lambda)
 import numpy as np
 
 from stabcheck.physics import axes
-from stabcheck.physics.stack import N_ALPHA_SOURCES, _n_alpha
+from stabcheck.physics.rule_inputs import N_ALPHA_SOURCES, _n_alpha
 from stabcheck.rules.base import FAIL, Rule, find_mode, frequency_and_damping
 from stabcheck.rules.mil.levels import (
     THIRD_PREFIX,

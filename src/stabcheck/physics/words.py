@@ -1,0 +1,75 @@
+"""The identification word of each mode of a reading (SPEC sections 1.6 and 4.2), on stacks.
+
+normal; split (the phugoid as two real roots); overdamped (short period or Dutch roll as two real
+roots); divergent (a Dutch roll of two real roots, one unstable); third-oscillatory and roll-spiral (a
+coupled pair, and the base modes it replaces); near-repeated (the mode's two roots within
+NEAR_REPEATED of each other). The words are vocabulary.IDENTIFICATION_WORDS, held as codes into WORDS.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from stabcheck.physics import rows as by_columns
+from stabcheck.physics.characteristics import REAL_TOLERANCE
+from stabcheck.physics.mode_codes import (
+    BASE,
+    COUPLED_CODE,
+    DIVERGENT,
+    DUTCH_ROLL,
+    NEAR_REPEATED_WORD,
+    NO_WORD,
+    NORMAL,
+    OVERDAMPED,
+    PHUGOID,
+    ROLL_SPIRAL_WORD,
+    ROLL_SUBSIDENCE,
+    SPIRAL,
+    SPLIT,
+    THIRD_WORD,
+)
+from stabcheck.vocabulary import LATERAL, LONGITUDINAL
+
+# Relative closeness of two roots (or of a mode's frequency between readings) treated as the same.
+NEAR_REPEATED = 0.05
+
+
+def words_stack(roots: np.ndarray, mode: np.ndarray, motion: str, modulus: np.ndarray | None = None) -> np.ndarray:
+    """(N, 7) identification word code per mode code (NO_WORD when absent); ``modulus`` (N, 4) |lambda| if known."""
+    n = roots.shape[0]
+    word = np.full((n, 7), NO_WORD)
+    modulus = np.abs(roots) if modulus is None else modulus
+    real = np.abs(roots.imag) <= REAL_TOLERANCE * modulus
+    coupled = COUPLED_CODE[motion]
+    has_coupled = by_columns.any4(mode == coupled)
+    every = np.arange(n)
+    positive = roots.real > 0
+    for code in (*BASE[motion], coupled):
+        member = mode == code
+        present = by_columns.any4(member)
+        all_real = by_columns.all4(~member | real)
+        divergent = by_columns.any4(member & positive)
+        if code == coupled:
+            w = np.full(n, THIRD_WORD if motion == LONGITUDINAL else ROLL_SPIRAL_WORD)
+        elif motion == LONGITUDINAL:
+            w = np.where(has_coupled, THIRD_WORD, np.where(~all_real, NORMAL, SPLIT if code == PHUGOID else OVERDAMPED))
+        elif code == DUTCH_ROLL:
+            w = np.where(all_real, np.where(divergent, DIVERGENT, OVERDAMPED), NORMAL)
+        else:
+            w = np.full(n, NORMAL)
+        two = by_columns.count(member) == 2
+        # The first two members (only rows with exactly two are judged).
+        first = np.argmax(member, axis=1)
+        rest = member.copy()
+        rest[every, first] = False
+        second = np.argmax(rest, axis=1)
+        z1, z2 = roots[every, first], roots[every, second]
+        m1, m2 = modulus[every, first], modulus[every, second]
+        with np.errstate(invalid="ignore"):
+            near = two & (np.abs(z1 - z2) <= NEAR_REPEATED * np.maximum(m1, m2))
+        w = np.where(near, NEAR_REPEATED_WORD, w)
+        word[:, code] = np.where(present, w, NO_WORD)
+    if motion == LATERAL:
+        for code in (ROLL_SUBSIDENCE, SPIRAL):
+            word[:, code] = np.where(has_coupled, ROLL_SPIRAL_WORD, word[:, code])
+    return word

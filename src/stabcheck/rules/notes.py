@@ -33,7 +33,7 @@ from stabcheck.rules.base import (
     find_mode,
     stability_margin,
 )
-from stabcheck.vocabulary import DUTCH_ROLL, LABEL, PHUGOID, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
+from stabcheck.vocabulary import DUTCH_ROLL, LABEL, PHUGOID, ROLL_SPIRAL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
 
 LN2 = math.log(2.0)
 # cases
@@ -145,7 +145,7 @@ def time_to_double_message(v: Verdicts, i: int, analysis, options: dict, grading
     coupled = bool(v.extra["coupled"][i])  # the roll and spiral have joined: judged on the pair (SPEC section 1.6)
     sigma = float(v.extra["sigma"][i])
     if v.case[i] == NO_DOUBLE:
-        what = "roll–spiral oscillation" if coupled else "spiral"
+        what = f"{LABEL[ROLL_SPIRAL]} oscillation" if coupled else LABEL[SPIRAL]
         return f"{what} {'stable' if sigma < 0 else 'neutral'} (λ = {sigma:.3g} 1/s)"
     double, limit = float(v.value[i]), float(v.limit[i])
     what = " (roll–spiral oscillation)" if coupled else ""

@@ -11,30 +11,43 @@ from __future__ import annotations
 import numpy as np
 
 from stabcheck.rules.base import FAIL, PASS
-from stabcheck.vocabulary import ALL_MODE_NAMES, LABEL, MOTION_OF, MOTIONS, WORSE_THAN_3
+from stabcheck.vocabulary import (
+    ALL_MODE_NAMES,
+    DUTCH_ROLL,
+    LABEL,
+    MOTION_OF,
+    MOTIONS,
+    PHUGOID,
+    ROLL_SPIRAL,
+    ROLL_SUBSIDENCE,
+    SHORT_PERIOD,
+    SPIRAL,
+    THIRD_OSCILLATORY,
+    WORSE_THAN_3,
+)
 
 # Safety (SPEC 1.6): the modes whose failing checks cover a root of a mode, and the rules that judge its stability.
 COVERING = {
-    "phugoid": ("phugoid",),
-    "short_period": ("short_period",),
-    "third_oscillatory": ("third_oscillatory", "phugoid", "short_period"),
-    "dutch_roll": ("dutch_roll",),
-    "roll_subsidence": ("roll_subsidence",),
-    "spiral": ("spiral",),
-    "roll_spiral": ("roll_spiral", "roll_subsidence", "spiral"),
+    PHUGOID: (PHUGOID,),
+    SHORT_PERIOD: (SHORT_PERIOD,),
+    THIRD_OSCILLATORY: (THIRD_OSCILLATORY, PHUGOID, SHORT_PERIOD),
+    DUTCH_ROLL: (DUTCH_ROLL,),
+    ROLL_SUBSIDENCE: (ROLL_SUBSIDENCE,),
+    SPIRAL: (SPIRAL,),
+    ROLL_SPIRAL: (ROLL_SPIRAL, ROLL_SUBSIDENCE, SPIRAL),
 }
 STABILITY_RULES = {
-    "phugoid": ("phugoid-stable", "mil-phugoid"),
-    "short_period": ("short-period-stable", "mil-short-period-damping"),
-    "third_oscillatory": ("phugoid-stable", "short-period-stable", "mil-phugoid", "mil-short-period-damping"),
-    "dutch_roll": ("dutch-roll-not-divergent", "mil-dutch-roll"),
-    "roll_subsidence": ("roll-subsidence-stable", "mil-roll-mode"),
-    "spiral": ("spiral-time-to-double", "mil-spiral"),
-    "roll_spiral": ("roll-subsidence-stable", "spiral-time-to-double", "mil-roll-spiral"),
+    PHUGOID: ("phugoid-stable", "mil-phugoid"),
+    SHORT_PERIOD: ("short-period-stable", "mil-short-period-damping"),
+    THIRD_OSCILLATORY: ("phugoid-stable", "short-period-stable", "mil-phugoid", "mil-short-period-damping"),
+    DUTCH_ROLL: ("dutch-roll-not-divergent", "mil-dutch-roll"),
+    ROLL_SUBSIDENCE: ("roll-subsidence-stable", "mil-roll-mode"),
+    SPIRAL: ("spiral-time-to-double", "mil-spiral"),
+    ROLL_SPIRAL: ("roll-subsidence-stable", "spiral-time-to-double", "mil-roll-spiral"),
 }
 # Rules whose pass means a divergence was judged against a time-to-double limit and allowed
 # (the spiral of the notes and of Table VIII; the phugoid at MIL-F-8785C Level 3, T2 >= 55 s or 6 s).
-TIME_TO_DOUBLE_RULES = {"spiral": ("spiral-time-to-double", "mil-spiral"), "phugoid": ("mil-phugoid",)}
+TIME_TO_DOUBLE_RULES = {SPIRAL: ("spiral-time-to-double", "mil-spiral"), PHUGOID: ("mil-phugoid",)}
 DIRECTIONAL_RULES = ("dutch-roll-not-divergent", "mil-dutch-roll")
 
 

@@ -42,6 +42,7 @@ from stabcheck.rules.mil.levels import (
     limits,
     per_class,
 )
+from stabcheck.vocabulary import DUTCH_ROLL
 
 JUDGED, DIVERGENT, NO_RATIO = 0, 1, 2
 CLASS_III = 3  # index of "III" in vocabulary.CLASSES
@@ -116,5 +117,5 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     return graded_message(level, grading, measured, band, grading.where)
 
 
-RULE = Rule("mil-dutch-roll", "dutch_roll", "-", "MIL-F-8785C §3.3.1.1, Table VI", "ζd, ζdωnd, ωnd within Table VI",
+RULE = Rule("mil-dutch-roll", DUTCH_ROLL, "-", "MIL-F-8785C §3.3.1.1, Table VI", "ζd, ζdωnd, ωnd within Table VI",
             check, message, graded=True, needs=("class", "category"))

@@ -17,7 +17,7 @@ from types import SimpleNamespace
 import numpy as np
 
 from stabcheck.rules.base import FAIL, PASS, Rule, Verdicts, find_mode
-from stabcheck.vocabulary import CATEGORIES, CLASSES, LEVELS, ROLL_SPIRAL, THIRD_OSCILLATORY, WORSE_THAN_3
+from stabcheck.vocabulary import CATEGORIES, CLASSES, LEVELS, PHUGOID, ROLL_SPIRAL, THIRD_OSCILLATORY, WORSE_THAN_3
 
 NOTED = 100  # case: a passing note (no measured value)
 
@@ -163,8 +163,8 @@ def frequency_and_damping(characteristics) -> tuple[float | None, float | None]:
     from stabcheck.rules.base import frequency_and_damping as on_arrays
     from stabcheck.rules.base import number
 
-    holder = SimpleNamespace(modes={"phugoid": SimpleNamespace(exact=characteristics, ambiguous=(), indices=())})
-    omega, zeta = on_arrays(RuleInputs.from_analyses([holder]).modes["phugoid"].chars)
+    holder = SimpleNamespace(modes={PHUGOID: SimpleNamespace(exact=characteristics, ambiguous=(), indices=())})
+    omega, zeta = on_arrays(RuleInputs.from_analyses([holder]).modes[PHUGOID].chars)
     return number(omega[0]), number(zeta[0])
 
 

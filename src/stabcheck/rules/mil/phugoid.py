@@ -26,6 +26,7 @@ import numpy as np
 
 from stabcheck.rules.base import Rule, find_mode, frequency_and_damping
 from stabcheck.rules.mil.levels import best_level, fmt, graded, graded_message
+from stabcheck.vocabulary import PHUGOID, THIRD_OSCILLATORY
 
 LN2 = math.log(2)
 OSCILLATORY, OSCILLATORY_LEVEL_3, APERIODIC, THIRD = 0, 1, 2, 3
@@ -57,7 +58,7 @@ def check(inputs, rule: Rule, options: dict, grading):
     zeta_min, double_min = options["min-damping-ratio"], options["min-time-to-double"]
     aperiodic_min = options["aperiodic-min-time-to-double"]
     r = grading.required_level
-    third = inputs.modes["third_oscillatory"]
+    third = inputs.modes[THIRD_OSCILLATORY]
     sigma = chars["sigma"]
     with np.errstate(all="ignore"):
         in_third = ok & third.found
@@ -111,5 +112,5 @@ def _band(k: int, zeta_min, aperiodic_min) -> str:
     return f"no divergence, third pair ζ ≥ {fmt(zeta_min[k - 1])}" if k < 3 else f"T2 ≥ {aperiodic_min:g} s"
 
 
-RULE = Rule("mil-phugoid", "phugoid", "-", "MIL-F-8785C §3.2.1.2", "ζp ≥ 0.04 / ≥ 0 / T2 ≥ 55 s", check, message,
+RULE = Rule("mil-phugoid", PHUGOID, "-", "MIL-F-8785C §3.2.1.2", "ζp ≥ 0.04 / ≥ 0 / T2 ≥ 55 s", check, message,
             graded=True, needs=())

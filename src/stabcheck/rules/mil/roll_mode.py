@@ -33,6 +33,7 @@ from stabcheck.rules.mil.levels import (
     limits,
     per_class,
 )
+from stabcheck.vocabulary import ROLL_SUBSIDENCE
 
 JUDGED, NOT_CONVERGENT = 0, 1
 
@@ -67,5 +68,5 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     return graded_message(level, grading, f"τR {float(v.value[i]):.3g} s", band, grading.where)
 
 
-RULE = Rule("mil-roll-mode", "roll_subsidence", "s", "MIL-F-8785C §3.3.1.2, Table VII", "τR within Table VII", check,
+RULE = Rule("mil-roll-mode", ROLL_SUBSIDENCE, "s", "MIL-F-8785C §3.3.1.2, Table VII", "τR within Table VII", check,
             message, graded=True, needs=("class", "category"))

@@ -21,10 +21,10 @@ import numpy as np
 
 from stabcheck.rules.base import ABSENT, FAIL, Rule, Verdicts
 from stabcheck.rules.mil.levels import WORSE_THAN_3, best_level, fmt, graded, graded_message, noted
-from stabcheck.vocabulary import CATEGORIES
+from stabcheck.vocabulary import CATEGORIES, DUTCH_ROLL, ROLL_SPIRAL, ROLL_SUBSIDENCE, SPIRAL
 
 JUDGED, CANNOT_TELL, NONE_PRESENT, REAL, NOT_PERMITTED = 0, 1, 2, 3, 4
-DOUBTFUL = ("roll_subsidence", "spiral", "roll_spiral", "dutch_roll")
+DOUBTFUL = (ROLL_SUBSIDENCE, SPIRAL, ROLL_SPIRAL, DUTCH_ROLL)
 
 
 def check(inputs, rule: Rule, options: dict, grading):
@@ -36,7 +36,7 @@ def check(inputs, rule: Rule, options: dict, grading):
         doubtful |= inputs.modes[name].present & inputs.modes[name].ambiguous
     cannot = lateral & (inputs.unidentified["lateral"] | doubtful)
     v.set(cannot, passed=FAIL, level=WORSE_THAN_3, case=CANNOT_TELL)
-    mode = inputs.modes["roll_spiral"]
+    mode = inputs.modes[ROLL_SPIRAL]
     rest = lateral & ~cannot
     noted(v, rest & ~mode.found, 1, NONE_PRESENT)
     noted(v, rest & mode.found & ~mode.chars["oscillatory"], 1, REAL)
@@ -78,5 +78,5 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     return graded_message(int(v.level[i]), grading, f"ζRS ωnRS {product:.3g} rad/s", band, where)
 
 
-RULE = Rule("mil-roll-spiral", "roll_spiral", "rad/s", "MIL-F-8785C §3.3.1.4", "ζRS ωnRS > 0.5 / 0.3 / 0.15", check,
+RULE = Rule("mil-roll-spiral", ROLL_SPIRAL, "rad/s", "MIL-F-8785C §3.3.1.4", "ζRS ωnRS > 0.5 / 0.3 / 0.15", check,
             message, graded=True, needs=("category",))

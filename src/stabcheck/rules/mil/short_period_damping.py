@@ -32,6 +32,7 @@ from stabcheck.rules.mil.levels import (
     limits,
     per_category,
 )
+from stabcheck.vocabulary import SHORT_PERIOD
 
 JUDGED, NO_DAMPING, DIVERGENT = 0, 1, 2
 
@@ -90,5 +91,5 @@ def _one(grading):
     return GradingStack.of([grading])
 
 
-RULE = Rule("mil-short-period-damping", "short_period", "-", "MIL-F-8785C §3.2.2.1.2, Table IV", "ζsp within Table IV",
+RULE = Rule("mil-short-period-damping", SHORT_PERIOD, "-", "MIL-F-8785C §3.2.2.1.2, Table IV", "ζsp within Table IV",
             check, message, graded=True, needs=("category",))

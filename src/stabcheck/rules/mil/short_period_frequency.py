@@ -53,6 +53,7 @@ from stabcheck.rules.mil.levels import (
     per_category,
     per_class,
 )
+from stabcheck.vocabulary import SHORT_PERIOD
 
 JUDGED, NO_FREQUENCY, DIVERGENT, NO_LIFT_SLOPE, NOT_POSITIVE = 0, 1, 2, 3, 4
 SOURCE_TEXT = {"CLa": "n/α from CLa", "Zw": "n/α = −Zw V/(m g) from the stability-axis Zw (no CLa given)"}
@@ -177,6 +178,6 @@ def _message(v, i: int, analysis, options: dict, grading) -> str:
     return graded_message(level, grading, measured, band, grading.where)
 
 
-RULE = Rule("mil-short-period-frequency", "short_period", "rad/s", "MIL-F-8785C §3.2.2.1.1, Figures 1-3",
+RULE = Rule("mil-short-period-frequency", SHORT_PERIOD, "rad/s", "MIL-F-8785C §3.2.2.1.1, Figures 1-3",
             "ωsp and CAP within Figures 1-3", check, message, graded=True, needs=("class", "category", "CLa"),
             details=details)

@@ -17,7 +17,7 @@ from types import SimpleNamespace
 import numpy as np
 
 from stabcheck.rules.base import FAIL, PASS, Rule, Verdicts, find_mode
-from stabcheck.vocabulary import CATEGORIES, CLASSES, LEVELS, ROLL_SPIRAL, THIRD_OSCILLATORY, WORSE_THAN_3
+from stabcheck.vocabulary import CATEGORIES, CLASSES, LEVELS, PHUGOID, ROLL_SPIRAL, THIRD_OSCILLATORY, WORSE_THAN_3
 
 NOTED = 100  # case: a passing note (no measured value)
 
@@ -159,12 +159,12 @@ THIRD_PREFIX = "third oscillatory pair (short period joined with the phugoid): "
 def frequency_and_damping(characteristics) -> tuple[float | None, float | None]:
     """omega_n [rad/s] and zeta [-] of one mode's physics.characteristics.Characteristics (None where there is
     no second-order form): rules.base.frequency_and_damping on a stack of one."""
-    from stabcheck.physics.stack import RuleInputs
+    from stabcheck.physics.rule_inputs import RuleInputs
     from stabcheck.rules.base import frequency_and_damping as on_arrays
     from stabcheck.rules.base import number
 
-    holder = SimpleNamespace(modes={"phugoid": SimpleNamespace(exact=characteristics, ambiguous=(), indices=())})
-    omega, zeta = on_arrays(RuleInputs.from_analyses([holder]).modes["phugoid"].chars)
+    holder = SimpleNamespace(modes={PHUGOID: SimpleNamespace(exact=characteristics, ambiguous=(), indices=())})
+    omega, zeta = on_arrays(RuleInputs.from_analyses([holder]).modes[PHUGOID].chars)
     return number(omega[0]), number(zeta[0])
 
 

@@ -14,13 +14,13 @@ import numpy as np
 
 from stabcheck.envelope.grid import point_name
 from stabcheck.envelope.results import PointMode, PointResult
-from stabcheck.physics import identify
-from stabcheck.physics.stack import MODE_CODE, characteristics_of
+from stabcheck.physics import mode_codes as codes
+from stabcheck.physics.stack import characteristics_of
 from stabcheck.rules import checks_of
 from stabcheck.rules.base import FAIL, NOT_EVALUATED
-from stabcheck.vocabulary import EXTRA_MODE_NAMES, MOTIONS, WORSE_THAN_3
+from stabcheck.vocabulary import EXTRA_MODE_NAMES, MODES_OF, MOTIONS, WORSE_THAN_3
 
-UNIDENTIFIED_WORD = "unidentified"
+UNIDENTIFIED_WORD = codes.WORDS[codes.UNIDENTIFIED_WORD]
 
 
 def analysis_failure(sa, k: int) -> str | None:
@@ -141,7 +141,7 @@ class GridColumns:
 
     def mode_tables(self) -> list:
         """Per analysed motion: (motion stack, its mode names, found (n, codes) bool, words (n, codes) int,
-        unidentified (n,)), by checked row: the naming identify._assignment_of gives a row, as arrays."""
+        unidentified (n,)), by checked row: the naming physics.readings._assignment_of gives a row, as arrays."""
         if self._tables is None:
             self._tables = [] if self.checked is None else _mode_tables(self.checked.analysis)
         return self._tables
@@ -163,13 +163,13 @@ class GridColumns:
             found_at = np.asarray(found, bool)[take] & ~lost[:, None]
             word_at = np.asarray(words)[take]
             for name in names + EXTRA_MODE_NAMES:
-                code = identify.MODE_NAMES.index(name)
+                code = codes.MODE_NAMES.index(name)
                 keyed = present & found_at[:, code] if name in EXTRA_MODE_NAMES else present
                 if not keyed.any():
                     continue
-                chars = motion.exact[MODE_CODE[name]]
+                chars = motion.exact[codes.MODE_CODE[name]]
                 has = keyed & found_at[:, code] & (chars["count"][take] > 0)
-                word = [identify.WORDS[w] if w != identify.NO_WORD and not lo else UNIDENTIFIED_WORD
+                word = [codes.WORDS[w] if w != codes.NO_WORD and not lo else UNIDENTIFIED_WORD
                         for w, lo in zip(word_at[:, code].tolist(), lost.tolist(), strict=True)]  # fmt: skip
                 out[name] = (keyed, has, chars, word)
         return out
@@ -214,11 +214,10 @@ def _mode_tables(sa) -> list:
         if motion is None:
             continue
         a = motion.assignment
-        codes = (*identify.BASE[motion_name], identify.COUPLED_CODE[motion_name])
-        found = np.zeros((sa.n, len(identify.MODE_NAMES)), bool)
-        for code in codes:
+        found = np.zeros((sa.n, len(codes.MODE_NAMES)), bool)
+        for code in (*codes.BASE[motion_name], codes.COUPLED_CODE[motion_name]):
             found[:, code] = (a.mode == code).any(axis=1)
-        names = identify.LONGITUDINAL_MODES if motion_name == MOTIONS[0] else identify.LATERAL_MODES
+        names = MODES_OF[motion_name]
         out.append((motion, names, found.tolist(), np.asarray(a.word).tolist(), a.unidentified.tolist()))
     return out
 
@@ -231,11 +230,11 @@ def _record_modes(sa, tables: list, i: int) -> dict:
     for motion, names, found, words, unidentified in tables:
         if not motion.present[i]:
             continue
-        has = [False] * len(identify.MODE_NAMES) if unidentified[i] else found[i]
-        for name in names + tuple(n for n in EXTRA_MODE_NAMES if has[identify.MODE_NAMES.index(n)]):
-            code = identify.MODE_NAMES.index(name)
+        has = [False] * len(codes.MODE_NAMES) if unidentified[i] else found[i]
+        for name in names + tuple(n for n in EXTRA_MODE_NAMES if has[codes.MODE_NAMES.index(n)]):
+            code = codes.MODE_NAMES.index(name)
             word = words[i][code]
-            identification = identify.WORDS[word] if word != identify.NO_WORD and not unidentified[i] \
+            identification = codes.WORDS[word] if word != codes.NO_WORD and not unidentified[i] \
                 else UNIDENTIFIED_WORD  # fmt: skip
             out[name] = PointMode(characteristics_of(sa, name, i) if has[code] else None, identification)
     return out

@@ -40,6 +40,7 @@ ALL_MODE_NAMES = MODE_NAMES + EXTRA_MODE_NAMES
 # The identification word of a mode (SPEC sections 1.6 and 4.2: ``modes.X.identification``).
 IDENTIFICATION_WORDS = ("normal", "split", "overdamped", "third-oscillatory", "divergent", "roll-spiral",
                         "near-repeated", "unidentified")  # fmt: skip
+UNIDENTIFIED = IDENTIFICATION_WORDS[-1]  # a root no mode takes (pictures, tables)
 
 MOTION_OF = {
     PHUGOID: LONGITUDINAL,
@@ -60,6 +61,7 @@ LABEL = {
     THIRD_OSCILLATORY: "third oscillatory",
     ROLL_SPIRAL: "roll–spiral",
 }
+ASCII_LABEL = {name: label.replace("–", "-") for name, label in LABEL.items()}  # pictures and HTML: "roll-spiral"
 
 # --- states of the two 4x4 systems (SPEC section 1.1) ----------------------------------------------------------
 LONGITUDINAL_STATE = ("u", "w", "q", "theta")

@@ -22,6 +22,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from stabcheck.vocabulary import DUTCH_ROLL, LABEL, ROLL_SPIRAL, SPIRAL
+
 DUTCH_UNSTABLE = "Dutch roll unstable"
 ALL_STABLE = "all lateral modes stable"
 SPIRAL_UNSTABLE = "spiral unstable"
@@ -71,9 +73,9 @@ def boundaries(grid: LateralGrid, altitude: float | None = None, spiral_limit: f
     lambda_s = ln 2 / T2_min.
     """
     wanted = (
-        ("dutch_roll", "neutral", grid.dutch_sigma, 0.0),
-        ("spiral", "neutral", grid.spiral_lambda, 0.0),
-        ("spiral", time_to_double_kind(spiral_limit), grid.spiral_lambda, math.log(2.0) / spiral_limit),
+        (DUTCH_ROLL, "neutral", grid.dutch_sigma, 0.0),
+        (SPIRAL, "neutral", grid.spiral_lambda, 0.0),
+        (SPIRAL, time_to_double_kind(spiral_limit), grid.spiral_lambda, math.log(2.0) / spiral_limit),
     )
     out = []
     for mode, kind, z, level in wanted:
@@ -156,7 +158,7 @@ def stack_evaluator(condition, x_key: str = "Nv", y_key: str = "Lv", coefficient
     real parts do not depend on it; default the shipped ``notes``).
     """
     from stabcheck import engine
-    from stabcheck.vocabulary import DUTCH_ROLL, ROLL_SPIRAL, SPIRAL
+    from stabcheck.vocabulary import DUTCH_ROLL, SPIRAL
 
     def evaluate(x_grid, y_grid):
         shape = np.shape(x_grid)
@@ -183,7 +185,7 @@ def default_ranges(x0: float, y0: float, evaluate, factor: float = 3.0, steps: i
         y_range = (factor * y0, 0.0) if y0 < 0 else (-factor * abs(y0), factor * abs(y0))
         grid = lateral_grid(evaluate, np.linspace(*x_range, steps), np.linspace(*y_range, steps))
         found = {b["mode"] for b in boundaries(grid) if b["kind"] == "neutral"}
-        if found == {"dutch_roll", "spiral"}:
+        if found == {DUTCH_ROLL, SPIRAL}:
             break
         factor *= 2
     return x_range, y_range
@@ -206,14 +208,14 @@ def draw_lateral_map(ax, grids: list, point: tuple, x_label: str, y_label: str, 
     sign = -1.0 if negate_y else 1.0
     styles = ("-", "--", "-.", ":")
     drawn, labels = [], {}
-    colours = {("dutch_roll", "neutral"): "tab:red", ("spiral", "neutral"): "tab:blue"}
+    colours = {(DUTCH_ROLL, "neutral"): "tab:red", (SPIRAL, "neutral"): "tab:blue"}
     for i, (altitude, grid) in enumerate(grids):
         style = styles[i % len(styles)]
         suffix = "" if altitude is None else f", altitude {altitude:g}"
         for record in boundaries(grid, altitude, spiral_limit):
             xy = np.asarray(record["points"])
             colour = colours.get((record["mode"], record["kind"]), "tab:purple")
-            name = {"dutch_roll": "Dutch roll neutral", "spiral": "spiral neutral"}[record["mode"]]
+            name = f"{LABEL[record['mode']]} neutral"
             if record["kind"] != "neutral":
                 name = f"spiral doubles in {spiral_limit:g} s"
             legend = f"{name}{suffix}"

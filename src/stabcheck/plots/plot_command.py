@@ -20,6 +20,7 @@ from stabcheck.plots.figures import (
     require_matplotlib,
     save,
 )
+from stabcheck.vocabulary import DUTCH_ROLL, SHORT_PERIOD
 
 
 def _items(results, options: dict) -> list:
@@ -63,7 +64,7 @@ def _short_period_point(condition_result):
     from stabcheck.rules.mil.levels import frequency_and_damping
     from stabcheck.rules.mil.short_period_frequency import n_alpha
 
-    mode = condition_result.analysis.modes.get("short_period")
+    mode = condition_result.analysis.modes.get(SHORT_PERIOD)
     load = n_alpha(condition_result.analysis.condition)
     if mode is None or mode.exact is None or not load or load <= 0:
         return None
@@ -95,7 +96,7 @@ def _mil_figure(results, kind: str, options: dict):
     else:
         points, ratios = [], []
         for _, c in items:
-            mode = c.analysis.modes.get("dutch_roll")
+            mode = c.analysis.modes.get(DUTCH_ROLL)
             if mode is None or mode.exact is None:
                 continue
             omega, zeta = frequency_and_damping(mode.exact)

@@ -21,24 +21,27 @@ import math
 
 import numpy as np
 
-MODE_LABELS = {
-    "phugoid": "phugoid",
-    "short_period": "short period",
-    "dutch_roll": "Dutch roll",
-    "roll_subsidence": "roll subsidence",
-    "spiral": "spiral",
-    "third_oscillatory": "third oscillatory",
-    "roll_spiral": "roll-spiral",
-    "unidentified": "unidentified",
-}
+from stabcheck.vocabulary import (
+    ASCII_LABEL,
+    DUTCH_ROLL,
+    PHUGOID,
+    ROLL_SPIRAL,
+    ROLL_SUBSIDENCE,
+    SHORT_PERIOD,
+    SPIRAL,
+    THIRD_OSCILLATORY,
+    UNIDENTIFIED,
+)
+
+MODE_LABELS = {**ASCII_LABEL, UNIDENTIFIED: UNIDENTIFIED}
 # One marker per mode, so the map reads in greyscale; colours only help.
 MODE_MARKERS = {
-    "phugoid": "o", "short_period": "s", "dutch_roll": "D", "roll_subsidence": "^", "spiral": "v",
-    "third_oscillatory": "P", "roll_spiral": "X", "unidentified": "*",
+    PHUGOID: "o", SHORT_PERIOD: "s", DUTCH_ROLL: "D", ROLL_SUBSIDENCE: "^", SPIRAL: "v",
+    THIRD_OSCILLATORY: "P", ROLL_SPIRAL: "X", UNIDENTIFIED: "*",
 }  # fmt: skip
 MODE_COLOURS = {
-    "phugoid": "tab:blue", "short_period": "tab:orange", "dutch_roll": "tab:green", "roll_subsidence": "tab:red",
-    "spiral": "tab:purple", "third_oscillatory": "tab:brown", "roll_spiral": "tab:pink", "unidentified": "black",
+    PHUGOID: "tab:blue", SHORT_PERIOD: "tab:orange", DUTCH_ROLL: "tab:green", ROLL_SUBSIDENCE: "tab:red",
+    SPIRAL: "tab:purple", THIRD_OSCILLATORY: "tab:brown", ROLL_SPIRAL: "tab:pink", UNIDENTIFIED: "black",
 }  # fmt: skip
 LIMIT_RULES = ("short-period-period", "dutch-roll-period", "spiral-time-to-double")
 
@@ -74,7 +77,7 @@ def roots_of(condition_json: dict) -> dict:
             out[name] = entry
     unidentified = condition_json.get("unidentified_roots") or []
     if unidentified:
-        out["unidentified"] = {"exact": np.array([complex(re, im) for re, im in unidentified]),
+        out[UNIDENTIFIED] = {"exact": np.array([complex(re, im) for re, im in unidentified]),
                                "asymptotic": np.array([], complex)}  # fmt: skip
     return out
 

@@ -16,12 +16,9 @@ import math
 import re
 
 from stabcheck.envelope.results import ALL_RULES
+from stabcheck.vocabulary import ASCII_LABEL
 
-MODE_LABELS = {
-    "phugoid": "phugoid", "short_period": "short period", "dutch_roll": "Dutch roll",
-    "roll_subsidence": "roll subsidence", "spiral": "spiral", "third_oscillatory": "third oscillatory",
-    "roll_spiral": "roll-spiral",
-}  # fmt: skip
+MODE_LABELS = ASCII_LABEL
 STYLE = """
 body { font-family: sans-serif; margin: 1.5em; color: #222; max-width: 70em; }
 h1 { font-size: 1.4em; } h2 { font-size: 1.2em; border-bottom: 1px solid #ccc; } h3 { font-size: 1.05em; }

@@ -14,12 +14,12 @@ from rich.table import Table
 from rich.text import Text
 
 from stabcheck.text_safety import printable
-from stabcheck.vocabulary import EXTRA_MODE_NAMES, LABEL, MODE_NAMES, MOTION_OF
+from stabcheck.vocabulary import DUTCH_ROLL, EXTRA_MODE_NAMES, LABEL, MODE_NAMES, MOTION_OF, UNIDENTIFIED
 
 STATUS = {True: ("PASS", "green"), False: ("FAIL", "bold red"), None: ("N/A", "dim")}
 MAX_ERROR = 9.99  # asymptotic errors above 999 % are shown as ">999%"
 # The notes' Dutch-roll approximation (eq. 11, c Λ² + μs nv = 0) is undamped at its order: no ζ to show.
-UNDAMPED_AT_ORDER = {"dutch_roll": "¹"}
+UNDAMPED_AT_ORDER = {DUTCH_ROLL: "¹"}
 FOOTNOTE = "¹ the notes' Dutch-roll approximation (eq. 11) has no damping at its order; ζ is not estimated"
 
 
@@ -112,13 +112,13 @@ def _unidentified_rows(analysis) -> list:
             z = motion.roots[i]
             if z.imag < 0 and any(abs(motion.roots[j] - z.conjugate()) < 1e-12 * abs(z) for j in motion.unidentified):
                 continue  # shown with its conjugate
-            rows.append((Text("unidentified", style="yellow"), "exact", fmt_root(z), fmt(abs(z)), "", "", "", ""))
+            rows.append((Text(UNIDENTIFIED, style="yellow"), "exact", fmt_root(z), fmt(abs(z)), "", "", "", ""))
     return rows
 
 
 def footnotes(analysis) -> list[str]:
     """Footnotes the modes table needs (the undamped Dutch-roll approximation)."""
-    mode = analysis.modes.get("dutch_roll")
+    mode = analysis.modes.get(DUTCH_ROLL)
     a = mode.asymptotic if mode is not None else None
     if a is not None and a.characteristics is not None and a.damping_ratio is None and a.characteristics.oscillatory:
         return [FOOTNOTE]

@@ -109,7 +109,7 @@ def read_st(text: str, filename: str) -> StFile:
             continue
         spiral = _SPIRAL.search(raw)
         if spiral:
-            extra["spiral"] = (spiral.group("value"), number, spiral.start("value") + 1)
+            extra["spiral_stability"] = (spiral.group("value"), number, spiral.start("value") + 1)
             continue
         if section == "stability" and "=" not in line:
             tokens = line.split()
@@ -149,8 +149,8 @@ def read_st(text: str, filename: str) -> StFile:
         if missing:
             fail(f"missing {', '.join(missing)}: expected every value AVL's ST command writes", None)
     spiral_ratio = None
-    if "spiral" in extra:
-        text_value, number, column = extra["spiral"]
+    if "spiral_stability" in extra:
+        text_value, number, column = extra["spiral_stability"]
         spiral_ratio = parse_number(text_value)
         if spiral_ratio is None and text_value.strip("*"):
             fail(f"expected a finite number after 'Clb Cnr / Clr Cnb =', found {text_value!r}", number, column)

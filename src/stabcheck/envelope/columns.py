@@ -6,9 +6,18 @@ of the CSV and JSON reports, come from its arrays; ``point(i)`` builds grid poin
 envelope.results.PointResult (modes, and checks with their messages) only when a report asks for it
 (the table, the CI formats, a picture). Both read the same arrays, so they give the same numbers bit
 for bit.
+
+Memory: a GridColumns keeps what the arrays' readers need (the verdicts, the naming codes, each mode's
+characteristics: about 1 kB per point) and the points' ConditionStack, not the analysis (eigenvectors,
+every reading's cost, non-dimensional parameters: about 6 kB per point). ``point(i)`` checks the chunk
+again (the analysis is deterministic and each row independent of the others: tests/test_stack.py),
+keeps it until ``release()``, and builds the point from it.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -21,6 +30,8 @@ from stabcheck.rules.base import FAIL, NOT_EVALUATED
 from stabcheck.vocabulary import EXTRA_MODE_NAMES, MODES_OF, MOTIONS, WORSE_THAN_3
 
 UNIDENTIFIED_WORD = codes.WORDS[codes.UNIDENTIFIED_WORD]
+QUANTITIES = ("natural_frequency", "damping_ratio", "period", "time_to_half", "time_to_double", "time_constant")
+EXACT_KEYS = ("count", "eigenvalues", *QUANTITIES)  # what the reports read of a mode's characteristics
 
 
 def analysis_failure(sa, k: int) -> str | None:
@@ -54,17 +65,22 @@ class GridColumns:
     def __init__(self, base: str, names: tuple, rows: np.ndarray, problems: dict, checked, index: np.ndarray,
                  min_probability: float):  # fmt: skip
         self.base, self.names, self.rows, self.min_probability = base, tuple(names), rows, min_probability
-        self.checked = checked
         self.row = np.full(len(rows), -1, np.intp)  # the checked row of each point, -1 for none
         self.problems = dict(problems)
+        self.checks: list = []  # every rule's rules.base.Verdicts, by checked row
+        self._tables: list = []
+        self._checked: Any = None
+        self._again: tuple | None = None  # (stack, config, grading) to check the chunk again
         if checked is not None:
             self.row[index] = np.arange(len(index))
             sa = checked.analysis
             for k in sorted({*sa.errors, *sa.non_finite}):
                 self.row[index[k]] = -1
                 self.problems[int(index[k])] = analysis_failure(sa, k)
+            self.checks = checked.verdicts
+            self._tables = _mode_tables(sa)
+            self._again = (sa.stack, checked.config, checked.grading)
         self.ok = self.row >= 0  # points with modes and checks
-        self._tables: list | None = None
         self._verdicts: list | None = None
         self._levels: list | None = None
         self._modes: dict | None = None
@@ -77,9 +93,9 @@ class GridColumns:
     @property
     def rule_ids(self) -> list[str]:
         """The rules checked at these points, in the configuration's order ([] when no point was checked)."""
-        if self.checked is None or not self.ok.any():
+        if not self.ok.any():
             return []
-        return [v.rule_id for v in self.checked.verdicts]
+        return [v.rule_id for v in self.checks]
 
     def verdicts(self) -> list:
         """Per rule (rule id, passed (n,) int8, value (n,), margin (n,), margin unit (n,) list): the rule's
@@ -91,7 +107,7 @@ class GridColumns:
         if not self.rule_ids:
             return out
         take = np.where(self.ok, self.row, 0)
-        for v in self.checked.verdicts:
+        for v in self.checks:
             passed = np.where(self.ok, v.passed[take], NOT_EVALUATED).astype(np.int8)
             value, margin = (np.where(self.ok, x[take], np.nan) for x in (v.value, v.margin))
             units = [v.units[u] for u in v.margin_unit[take].tolist()]
@@ -118,8 +134,8 @@ class GridColumns:
         if not self.rule_ids:
             return out
         take = np.where(self.ok, self.row, 0)
-        level = np.stack([v.level[take].astype(np.int64) for v in self.checked.verdicts], axis=1)
-        failed_without = np.stack([(v.passed[take] == FAIL) & (v.level[take] == 0) for v in self.checked.verdicts],
+        level = np.stack([v.level[take].astype(np.int64) for v in self.checks], axis=1)
+        failed_without = np.stack([(v.passed[take] == FAIL) & (v.level[take] == 0) for v in self.checks],
                                   axis=1).any(axis=1)  # fmt: skip
         graded = self.ok & (level > 0).any(axis=1)
         worst = np.where(failed_without, WORSE_THAN_3, level.max(axis=1))
@@ -139,13 +155,6 @@ class GridColumns:
     def point_names(self) -> list[str]:
         return [point_name(self.base, self.names, row) for row in self.rows]
 
-    def mode_tables(self) -> list:
-        """Per analysed motion: (motion stack, its mode names, found (n, codes) bool, words (n, codes) int,
-        unidentified (n,)), by checked row: the naming physics.readings._assignment_of gives a row, as arrays."""
-        if self._tables is None:
-            self._tables = [] if self.checked is None else _mode_tables(self.checked.analysis)
-        return self._tables
-
     def mode_columns(self) -> dict:
         """Mode name -> (keyed (n,) bool: the point reports the mode; has (n,) bool: it has exact roots;
         characteristics arrays by checked row (physics.characteristics.characteristics_stack) or None;
@@ -154,20 +163,18 @@ class GridColumns:
             return self._modes
         out: dict = {}
         self._modes = out
-        if self.checked is None:
-            return out
         take = np.where(self.ok, self.row, 0)
-        for motion, names, found, words, unidentified in self.mode_tables():
-            present = self.ok & motion.present[take]
-            lost = np.asarray(unidentified, bool)[take]
-            found_at = np.asarray(found, bool)[take] & ~lost[:, None]
-            word_at = np.asarray(words)[take]
-            for name in names + EXTRA_MODE_NAMES:
+        for table in self._tables:
+            present = self.ok & table.present[take]
+            lost = table.unidentified[take]
+            found_at = table.found[take] & ~lost[:, None]
+            word_at = table.word[take]
+            for name in table.names + EXTRA_MODE_NAMES:
                 code = codes.MODE_NAMES.index(name)
                 keyed = present & found_at[:, code] if name in EXTRA_MODE_NAMES else present
                 if not keyed.any():
                     continue
-                chars = motion.exact[codes.MODE_CODE[name]]
+                chars = table.exact[name]
                 has = keyed & found_at[:, code] & (chars["count"][take] > 0)
                 word = [codes.WORDS[w] if w != codes.NO_WORD and not lo else UNIDENTIFIED_WORD
                         for w, lo in zip(word_at[:, code].tolist(), lost.tolist(), strict=True)]  # fmt: skip
@@ -191,6 +198,20 @@ class GridColumns:
 
     # -- one point as an object --------------------------------------------------------------------------------
 
+    def _checked_again(self):
+        """The chunk checked again (engine.check_chunks, as envelope.run first checked it), kept until release()."""
+        if self._checked is None:
+            from stabcheck import engine
+
+            assert self._again is not None  # a point with checks comes from a checked chunk
+            stack, config, grading = self._again
+            (self._checked,) = engine.check_chunks(stack, config, grading, chunk=stack.n)
+        return self._checked
+
+    def release(self) -> None:
+        """Drop the chunk checked again for ``point`` (Points releases each part once it has been read)."""
+        self._checked = None
+
     def point(self, i: int) -> PointResult:
         """Grid point i as a PointResult (its checks' messages written now)."""
         row = self.rows[i]
@@ -199,42 +220,61 @@ class GridColumns:
         k = int(self.row[i])
         if k < 0:
             return PointResult(name, values, problem=self.problems[i], min_probability=self.min_probability)
-        checked = self.checked
+        checked = self._checked_again()
         sa = checked.analysis
         checks = tuple(checks_of(checked.verdicts, k, _LazyView(sa, k), checked.config, checked.grading.row(k)))
-        return PointResult(name, values, _record_modes(sa, self.mode_tables(), k), checks, self.levels()[i],
+        return PointResult(name, values, _record_modes(sa, self._tables, k), checks, self.levels()[i],
                            min_probability=self.min_probability)  # fmt: skip
 
 
-def _mode_tables(sa) -> list:
-    """See GridColumns.mode_tables."""
+@dataclass(frozen=True)
+class _Naming:
+    """One analysed motion of a checked chunk, by row: ``present``, mode ``found`` (n, codes) and identification
+    ``word`` (n, codes) codes, ``unidentified``, and each of its modes' exact characteristics (count,
+    eigenvalues and the quantities of characteristics_row): what physics.readings._assignment_of and
+    physics.stack.characteristics_of read of a row, as arrays."""
+
+    names: tuple
+    present: np.ndarray
+    found: np.ndarray
+    word: np.ndarray
+    unidentified: np.ndarray
+    exact: dict
+
+
+def _mode_tables(sa) -> list[_Naming]:
+    """The _Naming of each analysed motion of a StackAnalysis."""
     out = []
     for motion_name in MOTIONS:
         motion = sa.motions.get(motion_name)
         if motion is None:
             continue
         a = motion.assignment
+        own = (*codes.BASE[motion_name], codes.COUPLED_CODE[motion_name])
         found = np.zeros((sa.n, len(codes.MODE_NAMES)), bool)
-        for code in (*codes.BASE[motion_name], codes.COUPLED_CODE[motion_name]):
+        for code in own:
             found[:, code] = (a.mode == code).any(axis=1)
         names = MODES_OF[motion_name]
-        out.append((motion, names, found.tolist(), np.asarray(a.word).tolist(), a.unidentified.tolist()))
+        exact = {codes.MODE_NAMES[code]: {k: motion.exact[code][k] for k in EXACT_KEYS} for code in own}
+        out.append(_Naming(names, motion.present.copy(), found, np.asarray(a.word).astype(np.int8),
+                           a.unidentified.copy(), exact))  # fmt: skip
     return out
 
 
-def _record_modes(sa, tables: list, i: int) -> dict:
+def _record_modes(sa, tables: list[_Naming], i: int) -> dict:
     """Mode name -> PointMode of checked row i as the analysis view gives them (physics.analysis._mode_views:
     the motions in order, each motion's modes then the extra mode it found; exact characteristics where the
     mode has roots, identification word or "unidentified")."""
     out = {}
-    for motion, names, found, words, unidentified in tables:
-        if not motion.present[i]:
+    for table in tables:
+        if not table.present[i]:
             continue
-        has = [False] * len(codes.MODE_NAMES) if unidentified[i] else found[i]
-        for name in names + tuple(n for n in EXTRA_MODE_NAMES if has[codes.MODE_NAMES.index(n)]):
+        unidentified = bool(table.unidentified[i])
+        has = [False] * len(codes.MODE_NAMES) if unidentified else table.found[i].tolist()
+        words = table.word[i].tolist()
+        for name in table.names + tuple(n for n in EXTRA_MODE_NAMES if has[codes.MODE_NAMES.index(n)]):
             code = codes.MODE_NAMES.index(name)
-            word = words[i][code]
-            identification = codes.WORDS[word] if word != codes.NO_WORD and not unidentified[i] \
-                else UNIDENTIFIED_WORD  # fmt: skip
+            word = words[code]
+            identification = codes.WORDS[word] if word != codes.NO_WORD and not unidentified else UNIDENTIFIED_WORD
             out[name] = PointMode(characteristics_of(sa, name, i) if has[code] else None, identification)
     return out

@@ -127,6 +127,9 @@ class PointList:
     def point(self, i: int) -> PointResult:
         return self.points[i]
 
+    def release(self) -> None:
+        """Nothing to drop: the points are objects already (envelope.columns.GridColumns.release)."""
+
     def passed(self) -> np.ndarray:
         return np.array([p.passed for p in self.points], bool)
 
@@ -164,6 +167,7 @@ class Points(Sequence):
         for part in self.parts:
             for i in range(len(part)):
                 yield part.point(i)
+            part.release()
 
     def __getitem__(self, index):
         if isinstance(index, slice):
@@ -215,7 +219,11 @@ class EnvelopeResult:
 
     @property
     def failed_points(self) -> list[PointResult]:
-        return [part.point(int(i)) for part in self.points.parts for i in np.flatnonzero(~part.passed())]
+        out = []
+        for part in self.points.parts:
+            out += [part.point(int(i)) for i in np.flatnonzero(~part.passed())]
+            part.release()
+        return out
 
     @property
     def rules(self) -> list[str]:
@@ -236,4 +244,6 @@ class EnvelopeResult:
         for rule, (_, part, i) in out.items():
             point = part.point(i)
             found[rule] = (point, point.check(rule))
+        for part in self.points.parts:
+            part.release()
         return found

@@ -145,6 +145,13 @@ _PASSED = {PASS: "true", FAIL: "false"}
 
 
 def render(results) -> str:
+    pieces: list[str] = []
+    write(results, pieces.append)
+    return "".join(pieces)
+
+
+def write(results, sink) -> None:
+    """The CSV text to ``sink``: the header, then the rows of each file, condition and part of a sweep."""
     groups = list(_groups(results))
     header = _header(groups)
     buffer = io.StringIO()
@@ -155,13 +162,16 @@ def render(results) -> str:
             row = dict.fromkeys(header, "")
             row.update(file=result.path, aircraft="", passed="false", problem=str(result.error).splitlines()[0])
             writer.writerow(row.values())
-            continue
-        if _columnar(part):
+        elif _columnar(part):
             writer.writerows(_column_rows(result, cond, part, header))
-            continue
-        for record in _records(cond, part):
-            writer.writerow(_record_row(result, cond, record, header))
-    return buffer.getvalue()
+        else:
+            for record in _records(cond, part):
+                writer.writerow(_record_row(result, cond, record, header))
+        if buffer.tell() > 1 << 20:
+            sink(buffer.getvalue())
+            buffer.seek(0)
+            buffer.truncate()
+    sink(buffer.getvalue())
 
 
 def _record_row(result, cond, record: dict, header: list[str]):
@@ -194,3 +204,8 @@ def _record_row(result, cond, record: dict, header: list[str]):
 def render_report(results, options) -> str:
     """Registered in report.FORMATS."""
     return render(results)
+
+
+def write_report(results, options, sink) -> None:
+    """The CSV text handed to ``sink`` about a megabyte at a time (report.write_report)."""
+    write(results, sink)

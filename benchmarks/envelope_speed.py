@@ -2,7 +2,8 @@
 
 Prints the time per condition end to end (start-up included, then subtracted using a one-point run)
 beside the LAPACK floor: numpy.linalg.eigvals on the same number of longitudinal and lateral 4x4
-matrices, measured in the same run. Not part of the test suite.
+matrices, measured in the same run; then the peak memory (ru_maxrss) of the sweep's command with
+``--format csv`` and ``--format json`` at POINTS and at 10 x POINTS grid points. Not part of the test suite.
 
 Run: PYTHONPATH=src python benchmarks/envelope_speed.py [POINTS] [SAMPLES]   (defaults 10000 and 1000000)
 """
@@ -36,6 +37,21 @@ def command(text: str) -> float:
         return elapsed
 
 
+PEAK = "import resource, subprocess, sys; subprocess.run(sys.argv[1:], capture_output=True); " \
+    "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)"  # fmt: skip
+
+
+def peak_kib(text: str, output_format: str) -> int:
+    """Peak resident memory [KiB] of ``stabcheck --format FORMAT -o FILE`` on an aircraft file of ``text``."""
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "case.yaml"
+        path.write_text(text)
+        out = subprocess.run([sys.executable, "-c", PEAK, sys.executable, "-m", "stabcheck", "--format", output_format,
+                              "-o", str(Path(folder) / "o.txt"), str(path)], capture_output=True, text=True,
+                             check=True).stdout  # fmt: skip
+        return int(out.split()[-1])
+
+
 def lapack_floor(n: int) -> float:
     """Seconds for eigvals of n longitudinal and n lateral 4x4 matrices (random, well conditioned)."""
     rng = np.random.default_rng(0)
@@ -61,6 +77,11 @@ def main() -> None:
         per = (total - startup) / n
         print(f"{label}: {n} conditions in {total:.1f} s: {1e6 * per:.0f} us per condition; "
               f"LAPACK floor {1e6 * floor / n:.2f} us per condition (two 4x4 eigvals); ratio {per * n / floor:.0f}")
+    for output_format in ("csv", "json"):
+        small, large = (peak_kib(TEMPLATE + f"    sweep:\n      V: {{from: 130, to: 260, steps: {k}}}\n", output_format)
+                        for k in (points, 10 * points))  # fmt: skip
+        print(f"peak memory, sweep --format {output_format}: {points} points {small / 1024:.0f} MiB, {10 * points} "
+              f"points {large / 1024:.0f} MiB ({(large - small) / 9 / points:.2f} KiB per further point)")
 
 
 if __name__ == "__main__":

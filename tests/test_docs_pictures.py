@@ -18,7 +18,7 @@ import pytest
 
 pytest.importorskip("matplotlib")
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, nonempty
 
 DOCS = ROOT / "docs"
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -57,7 +57,7 @@ def test_the_script_writes_the_pictures_the_readme_shows(made):
     assert len(written) == 4  # pole map, lateral map, CAP chart, response
 
 
-@pytest.mark.parametrize("name", sorted(p.name for p in DOCS.glob("*.png")))
+@pytest.mark.parametrize("name", nonempty(sorted(p.name for p in DOCS.glob("*.png")), "committed pictures"))
 def test_each_picture_is_a_small_valid_png_like_the_committed_one(made, name):
     import matplotlib
     import matplotlib.image

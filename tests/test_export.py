@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 import scipy.io
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, nonempty
 
-AIRCRAFT = sorted((ROOT / "aircraft").rglob("*.yaml"))
+AIRCRAFT = nonempty(sorted((ROOT / "aircraft").rglob("*.yaml")), "example aircraft files")
 NAVION = ROOT / "aircraft" / "navion.yaml"
 LONGITUDINAL_MODES, LATERAL_MODES = ("phugoid", "short_period"), ("dutch_roll", "roll_subsidence", "spiral")
 

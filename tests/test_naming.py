@@ -68,8 +68,11 @@ def test_case3_directionally_unstable_never_passes_the_dutch_roll_rule():
     result = check_file(str(NAMING / "navion-directionally-unstable.yaml"))
     checks = {c.rule: c for c in result.conditions[0].checks}
     assert checks["dutch-roll-not-divergent"].passed is False
-    assert "0.1382" in checks["dutch-roll-not-divergent"].message or "ambiguous" in checks[
-        "dutch-roll-not-divergent"].message or "readings" in checks["dutch-roll-not-divergent"].message
+    # It fails as ambiguous: the two readings that fit about equally judge the Dutch roll differently, and the
+    # message shows the divergent pair (Re λ = +0.1382 1/s) in the reading that names it the Dutch roll.
+    message = checks["dutch-roll-not-divergent"].message
+    assert message.startswith("Dutch roll not identified: could not separate two readings"), message
+    assert "(dutch roll [0.1382+0.4884j, 0.1382-0.4884j] divergent;" in message
 
 
 def test_case4_two_equal_pairs_are_ambiguous():

@@ -29,6 +29,7 @@ from stabcheck.physics.characteristics import is_real
 from stabcheck.rules import run_profile
 from stabcheck.rules.mil.levels import Grading
 from stabcheck.vocabulary import MOTION_OF
+from tests.conftest import nonempty
 
 ROOT = Path(__file__).parent.parent
 BLOCKS = ("derivatives", "concise", "coefficients")
@@ -46,7 +47,8 @@ def _number(x):
 
 def published_files() -> list[Path]:
     files = sorted(ROOT.glob("aircraft/*.yaml")) + sorted((ROOT / "tests" / "data").rglob("*.yaml"))
-    return [p for p in files if not p.name.endswith(".expected.yaml") and "naming" not in p.parts]
+    return nonempty([p for p in files if not p.name.endswith(".expected.yaml") and "naming" not in p.parts],
+                    "published aircraft files")
 
 
 def perturbed_conditions(rng):

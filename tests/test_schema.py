@@ -88,7 +88,7 @@ def test_validator_alone_rejects_what_a_schema_cannot_see(name, text, tmp_path):
     assert check_file(str(path)).error is not None, name
 
 
-ENVELOPE_FILES = sorted((ROOT / "aircraft").glob("navion-*.yaml"))
+ENVELOPE_FILES = nonempty(sorted((ROOT / "aircraft").glob("navion-*.yaml")), "envelope examples")
 ENVELOPE_BASE = (ROOT / "aircraft" / "navion.yaml").read_text()
 U5 = "    uncertainty:\n      samples: 5\n"
 # Bad sweep/uncertainty keys (SPEC section 5) that a JSON Schema can express: both must reject them.

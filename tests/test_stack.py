@@ -30,6 +30,7 @@ from stabcheck.physics.motion_stack import python_quotient
 from stabcheck.physics.stack import ConditionStack, analyse_stack
 from stabcheck.report.json_report import condition_dict
 from stabcheck.rules import Grading
+from tests.conftest import nonempty
 
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = ROOT / "tests" / "data" / "golden"
@@ -61,7 +62,7 @@ def _without_new_mil_margins(document: dict) -> dict:
     return document
 
 
-@pytest.mark.parametrize("golden", sorted(p.name for p in GOLDEN.glob("*.json")))
+@pytest.mark.parametrize("golden", nonempty(sorted(p.name for p in GOLDEN.glob("*.json")), "golden reports"))
 def test_reports_equal_those_of_the_per_condition_engine(golden, monkeypatch):
     """Every mode, name, verdict, value, limit, Level, message and (notes) margin, JSON-equal to main's."""
     monkeypatch.chdir(ROOT)

@@ -17,9 +17,9 @@ import pytest
 from stabcheck.io.aircraft_file import load_file
 from stabcheck.physics import statespace
 from stabcheck.physics.analysis import analyse
-from tests.conftest import ROOT
+from tests.conftest import ROOT, nonempty
 
-AIRCRAFT = sorted((ROOT / "aircraft").glob("*.yaml"))
+AIRCRAFT = nonempty(sorted((ROOT / "aircraft").glob("*.yaml")), "example aircraft files")
 
 
 def _same_roots(found, expected, tolerance=1e-9):

@@ -21,7 +21,7 @@ from stabcheck import engine
 from stabcheck.config import load_config
 from stabcheck.envelope import run
 from stabcheck.envelope.columns import GridColumns
-from stabcheck.report import RenderOptions, render
+from stabcheck.report import RenderOptions, csv_report, render
 from stabcheck.report.json_text import dumps
 from stabcheck.text_safety import json_safe
 
@@ -134,3 +134,18 @@ def test_json_text_refuses_an_object_json_cannot_encode(value):
         json.dumps(value)
     with pytest.raises(TypeError):
         dumps(value)
+
+
+@pytest.mark.parametrize("name", ["json", "csv"])
+def test_streamed_report_is_the_rendered_report_in_pieces(tmp_path, monkeypatch, name):
+    """report.write_report hands the text out piece by piece (json: between grid points once FLUSH pieces are
+    held; csv: after each part of about a megabyte); joined, the pieces are render's text."""
+    from stabcheck.report import json_text, write_report
+
+    results = _check(tmp_path, monkeypatch, "notes", columns=True, chunk=4)
+    monkeypatch.setattr(json_text, "FLUSH", 50)
+    monkeypatch.setattr(csv_report, "PIECE", 100)
+    pieces: list[str] = []
+    write_report(name, results, RenderOptions(), pieces.append)
+    assert len(pieces) > 5
+    assert "".join(pieces) == render(name, results, RenderOptions())

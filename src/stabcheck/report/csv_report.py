@@ -25,6 +25,7 @@ from stabcheck.vocabulary import ALL_MODE_NAMES
 
 HEAD = ("file", "aircraft", "condition", "point", "passed", "level", "problem", "failed_rules")
 QUANTITIES = ("natural_frequency", "damping_ratio", "period", "time_to_half", "time_to_double", "time_constant")
+PIECE = 1 << 20  # characters of text handed to the sink at a time (write)
 RULE_COLUMNS = ("passed", "margin", "p", "p_low", "p_high", "worst_margin", "worst_found_by")
 
 
@@ -167,7 +168,7 @@ def write(results, sink) -> None:
         else:
             for record in _records(cond, part):
                 writer.writerow(_record_row(result, cond, record, header))
-        if buffer.tell() > 1 << 20:
+        if buffer.tell() > PIECE:
             sink(buffer.getvalue())
             buffer.seek(0)
             buffer.truncate()

@@ -128,7 +128,7 @@ def dump(value, sink, indent: int = 2) -> None:
                 write(x, level + 1)
             put(pads[level])
             put("}")
-        elif t is Items:
+        elif t is list or t is tuple or t is Items or isinstance(v, (list, tuple)):
             if not len(v):
                 put("[]")
                 return
@@ -136,29 +136,15 @@ def dump(value, sink, indent: int = 2) -> None:
                 pads.append("\n" + " " * (indent * len(pads)))
             first = pads[level + 1]
             inner = "," + first
+            streamed = t is Items  # hand the text written so far to the sink between its items
             put("[")
             for x in v:
                 put(first)
                 first = inner
                 write(x, level + 1)
-                if len(out) > FLUSH:
+                if streamed and len(out) > FLUSH:
                     sink("".join(out))
                     out.clear()
-            put(pads[level])
-            put("]")
-        elif t is list or t is tuple or isinstance(v, (list, tuple)):
-            if not v:
-                put("[]")
-                return
-            if level + 1 >= len(pads):
-                pads.append("\n" + " " * (indent * len(pads)))
-            first = pads[level + 1]
-            inner = "," + first
-            put("[")
-            for x in v:
-                put(first)
-                first = inner
-                write(x, level + 1)
             put(pads[level])
             put("]")
         else:

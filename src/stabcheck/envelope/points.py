@@ -14,8 +14,8 @@ the loader does to a point's mapping (envelope.grid.apply_point):
 - CL: as written, else the level-flight CL = 2 m g cos(gamma0) / (rho V^2 S) of each row;
 - derivatives (io.forms): ``derivatives`` held as written; ``concise`` converted with each row's m, A, B,
   C, E and V (sideslip forms Ybeta = V Yv, primed forms undone); ``coefficients`` re-dimensionalised with
-  each row's rho, V and CL by the Etkin & Reid (1996) Tables 4.4 and 4.5 formulas, written in the same
-  order of operations as io.forms so every product rounds as it does there.
+  each row's rho, V and CL by io.forms' own functions (Etkin & Reid 1996, Tables 4.4 and 4.5) on arrays, so
+  every product rounds as it does for one condition.
 
 Validity, on arrays: a row is *suspect* when a varied number is not finite, a quantity that must be
 positive is not (SPEC section 2), an altitude is outside the ISA table, alpha0 or gamma0 is outside
@@ -38,6 +38,7 @@ import numpy as np
 
 from stabcheck.io import atmosphere
 from stabcheck.io.aircraft_file import InputError, point_condition
+from stabcheck.io.forms import coefficients_lateral, coefficients_longitudinal
 from stabcheck.io.validity import DEGENERATE_EXPONENT, SINGULAR_INERTIA
 from stabcheck.physics.stack import FLIGHT_FIELDS, KEYS, ConditionStack
 from stabcheck.vocabulary import BLOCKS, COEFFICIENTS, CONCISE, LATERAL_KEYS, LONGITUDINAL_KEYS, MOTIONS, SIDESLIP_FORMS
@@ -45,7 +46,6 @@ from stabcheck.vocabulary import BLOCKS, COEFFICIENTS, CONCISE, LATERAL_KEYS, LO
 _POSITIVE = ("V", "rho", "g", "mass.m", "mass.W", "mass.A", "mass.B", "mass.C")
 _ANGLES = ("alpha0", "gamma0")
 _MARGIN = 1  # decades short of DEGENERATE_EXPONENT at which a row is judged by the loader
-_LON_OPTIONAL = ("CLq", "CLadot", "Cmadot", "CLu", "CDu", "Cmu", "CTu")
 
 
 @dataclass(frozen=True)
@@ -166,9 +166,9 @@ def build_points(condition, names, rows, filename: str = "<text>") -> BuiltPoint
         lon = lat = None
         if block == COEFFICIENTS:
             if lon_present:
-                lon = _coefficients_longitudinal(raw, get, rho, V, S, c, CL)
+                lon = _arrays(coefficients_longitudinal(raw, rho, V, S, c, CL), zero)
             if lat_present:
-                lat = _coefficients_lateral(get, rho, V, S, b)
+                lat = _arrays(coefficients_lateral(raw, rho, V, S, b), zero)
         elif block == CONCISE:
             if lon_present:
                 lon = {k: (B if k.startswith("M") else m) * get(k) for k in LONGITUDINAL_KEYS}
@@ -237,41 +237,9 @@ def build_points(condition, names, rows, filename: str = "<text>") -> BuiltPoint
     return BuiltPoints(stack, valid, problems)
 
 
-def _coefficients_longitudinal(co: dict, get, rho, V, S, c, CL) -> dict:
-    """io.forms.coefficients_longitudinal on arrays, the same order of operations (Etkin & Reid 1996, Table 4.4)."""
-    g = {k: get(k) for k in _LON_OPTIONAL}
-    h, k = rho * V * S / 2, rho * V * S / 4
-    zero = np.zeros(len(rho))
-    d = dict.fromkeys(LONGITUDINAL_KEYS, zero)
-    d.update(
-        Xu=h * (-2 * co["CD"] - g["CDu"] + g["CTu"]),
-        Xw=h * (CL - co["CDa"]),
-        Zu=h * (-2 * CL - g["CLu"]),
-        Zw=h * (-co["CLa"] - co["CD"]),
-        Zq=-k * c * g["CLq"],
-        Zwdot=-rho * S * c * g["CLadot"] / 4,
-        Mu=h * c * g["Cmu"],
-        Mw=h * c * co["Cma"],
-        Mq=k * c * c * co["Cmq"],
-        Mwdot=rho * S * c * c * g["Cmadot"] / 4,
-    )
-    return d
-
-
-def _coefficients_lateral(get, rho, V, S, b) -> dict:
-    """io.forms.coefficients_lateral on arrays (Etkin & Reid 1996, Table 4.5)."""
-    h, k = rho * V * S / 2, rho * V * S / 4
-    return {
-        "Yv": h * get("CYb"),
-        "Yp": k * b * get("CYp"),
-        "Yr": k * b * get("CYr"),
-        "Lv": h * b * get("Clb"),
-        "Lp": k * b * b * get("Clp"),
-        "Lr": k * b * b * get("Clr"),
-        "Nv": h * b * get("Cnb"),
-        "Np": k * b * b * get("Cnp"),
-        "Nr": k * b * b * get("Cnr"),
-    }
+def _arrays(derivatives: dict, zero: np.ndarray) -> dict:
+    """io.forms' derivatives of many points, a key the form leaves a number (0.0) as an array of it."""
+    return {k: np.full(len(zero), v) if np.ndim(v) == 0 else v for k, v in derivatives.items()}
 
 
 def _concise_lateral(raw: dict, m, A, C, E, V, primed: bool) -> dict:

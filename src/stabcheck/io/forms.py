@@ -68,8 +68,14 @@ def concise_lateral(values: dict, m: float, A: float, C: float, E: float, V: flo
     return out
 
 
-def coefficients_longitudinal(co: dict, rho: float, V: float, S: float, c: float, CL: float) -> dict:
+LONGITUDINAL_OPTIONAL = ("CLq", "CLadot", "Cmadot", "CLu", "CDu", "Cmu", "CTu")  # absent: 0
+
+
+def coefficients_longitudinal(co: dict, rho, V, S, c, CL) -> dict:
     """Non-dimensional longitudinal coefficients (stability axes) to dimensional derivatives.
+
+    Numbers or numpy arrays of one length (envelope/points.py builds many points at once): the same
+    operations in the same order either way, so the same bits. A key the result does not set is 0.0.
 
     Etkin & Reid (1996) Table 4.4 in lift/drag form, constant thrust unless CTu;
     h = rho V S / 2, k = rho V S / 4:
@@ -77,7 +83,7 @@ def coefficients_longitudinal(co: dict, rho: float, V: float, S: float, c: float
     Zq = -k c CLq, Zwdot = -rho S c CLadot / 4, Mu = h c Cmu, Mw = h c Cma,
     Mq = k c^2 Cmq, Mwdot = rho S c^2 Cmadot / 4.
     """
-    g = {k: float(co.get(k, 0.0)) for k in ("CLq", "CLadot", "Cmadot", "CLu", "CDu", "Cmu", "CTu")}
+    g = {k: co.get(k, 0.0) for k in LONGITUDINAL_OPTIONAL}
     h, k = rho * V * S / 2, rho * V * S / 4
     d = dict.fromkeys(LONGITUDINAL_KEYS, 0.0)
     d.update(
@@ -95,8 +101,9 @@ def coefficients_longitudinal(co: dict, rho: float, V: float, S: float, c: float
     return d
 
 
-def coefficients_lateral(co: dict, rho: float, V: float, S: float, b: float) -> dict:
-    """Non-dimensional lateral coefficients (stability axes, p^ = pb/2V, r^ = rb/2V) to dimensional.
+def coefficients_lateral(co: dict, rho, V, S, b) -> dict:
+    """Non-dimensional lateral coefficients (stability axes, p^ = pb/2V, r^ = rb/2V) to dimensional; numbers
+    or numpy arrays, as coefficients_longitudinal.
 
     Etkin & Reid (1996) Table 4.5: Yv = h CYb, Yp = k b CYp, Yr = k b CYr,
     Lv = h b Clb, Lp = k b^2 Clp, Lr = k b^2 Clr, Nv = h b Cnb, Np = k b^2 Cnp,
@@ -105,8 +112,8 @@ def coefficients_lateral(co: dict, rho: float, V: float, S: float, b: float) -> 
     h, k = rho * V * S / 2, rho * V * S / 4
     return {
         "Yv": h * co["CYb"],
-        "Yp": k * b * float(co.get("CYp", 0.0)),
-        "Yr": k * b * float(co.get("CYr", 0.0)),
+        "Yp": k * b * co.get("CYp", 0.0),
+        "Yr": k * b * co.get("CYr", 0.0),
         "Lv": h * b * co["Clb"],
         "Lp": k * b * b * co["Clp"],
         "Lr": k * b * b * co["Clr"],
@@ -150,8 +157,8 @@ def _from_concise(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[dict |
 
 
 def _from_coefficients(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[dict | None, dict | None]:
-    return (None if lon is None else coefficients_longitudinal(lon, x.rho, x.V, x.S, x.c, x.CL),  # type: ignore[arg-type]
-            None if lat is None else coefficients_lateral(lat, x.rho, x.V, x.S, x.b))  # type: ignore[arg-type]
+    return (None if lon is None else coefficients_longitudinal(lon, x.rho, x.V, x.S, x.c, x.CL),
+            None if lat is None else coefficients_lateral(lat, x.rho, x.V, x.S, x.b))
 
 
 @dataclass(frozen=True)

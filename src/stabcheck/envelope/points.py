@@ -38,10 +38,10 @@ import numpy as np
 
 from stabcheck.io import atmosphere
 from stabcheck.io.aircraft_file import InputError, point_condition
-from stabcheck.io.forms import coefficients_lateral, coefficients_longitudinal
+from stabcheck.io.forms import coefficients_lateral, coefficients_longitudinal, concise_lateral, concise_longitudinal
 from stabcheck.io.validity import DEGENERATE_EXPONENT, SINGULAR_INERTIA
 from stabcheck.physics.stack import FLIGHT_FIELDS, KEYS, ConditionStack
-from stabcheck.vocabulary import BLOCKS, COEFFICIENTS, CONCISE, LATERAL_KEYS, LONGITUDINAL_KEYS, MOTIONS, SIDESLIP_FORMS
+from stabcheck.vocabulary import BLOCKS, COEFFICIENTS, CONCISE, LATERAL_KEYS, LONGITUDINAL_KEYS, MOTIONS
 
 _POSITIVE = ("V", "rho", "g", "mass.m", "mass.W", "mass.A", "mass.B", "mass.C")
 _ANGLES = ("alpha0", "gamma0")
@@ -171,9 +171,9 @@ def build_points(condition, names, rows, filename: str = "<text>") -> BuiltPoint
                 lat = _arrays(coefficients_lateral(raw, rho, V, S, b), zero)
         elif block == CONCISE:
             if lon_present:
-                lon = {k: (B if k.startswith("M") else m) * get(k) for k in LONGITUDINAL_KEYS}
+                lon = _arrays(concise_longitudinal(raw, m, B), zero)
             if lat_present:
-                lat = _concise_lateral(raw, m, A, C, E, V, primed)
+                lat = _arrays(concise_lateral(raw, m, A, C, E, V, primed), zero)
         else:
             if lon_present:
                 lon = {k: get(k) for k in LONGITUDINAL_KEYS}
@@ -240,21 +240,3 @@ def build_points(condition, names, rows, filename: str = "<text>") -> BuiltPoint
 def _arrays(derivatives: dict, zero: np.ndarray) -> dict:
     """io.forms' derivatives of many points, a key the form leaves a number (0.0) as an array of it."""
     return {k: np.full(len(zero), v) if np.ndim(v) == 0 else v for k, v in derivatives.items()}
-
-
-def _concise_lateral(raw: dict, m, A, C, E, V, primed: bool) -> dict:
-    """io.forms.concise_lateral on arrays: sideslip forms over V, primed forms undone (NASA CR-2144 section IV)."""
-    values = dict(raw)
-    for beta, v in SIDESLIP_FORMS.items():
-        if beta in values:
-            values[v] = values.pop(beta) / V
-    zero = np.zeros(len(V))
-    d = {k: values.get(k, zero) for k in LATERAL_KEYS}
-    out = {"Yv": m * d["Yv"], "Yp": m * d["Yp"], "Yr": m * d["Yr"]}
-    for rate in ("v", "p", "r"):
-        L, N = d["L" + rate], d["N" + rate]
-        if primed:
-            out["L" + rate], out["N" + rate] = A * L - E * N, C * N - E * L
-        else:
-            out["L" + rate], out["N" + rate] = A * L, C * N
-    return out

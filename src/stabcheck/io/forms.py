@@ -22,7 +22,8 @@ from stabcheck.vocabulary import (
 
 
 def _filled(values: dict, keys) -> dict:
-    return {k: float(values.get(k, 0.0)) for k in keys}
+    """Every key of ``keys``, 0.0 where absent; a number as a float, an array (many points) as it is."""
+    return {k: v if hasattr(v, "shape") else float(v) for k, v in ((k, values.get(k, 0.0)) for k in keys)}
 
 
 def dimensional_longitudinal(values: dict) -> dict:
@@ -34,7 +35,7 @@ def dimensional_lateral(values: dict) -> dict:
     return _filled(values, LATERAL_KEYS)
 
 
-def concise_longitudinal(values: dict, m: float, B: float) -> dict:
+def concise_longitudinal(values: dict, m, B) -> dict:
     """Concise longitudinal derivatives (X, Z per unit mass, M per unit Iyy) to dimensional.
 
     X_ = m X_concise, Z_ = m Z_concise, M_ = B M_concise; NASA CR-2144 (Heffley &
@@ -44,8 +45,9 @@ def concise_longitudinal(values: dict, m: float, B: float) -> dict:
     return {k: (B if k.startswith("M") else m) * v for k, v in d.items()}
 
 
-def concise_lateral(values: dict, m: float, A: float, C: float, E: float, V: float, primed: bool) -> dict:
-    """Concise lateral derivatives (Y per unit mass, L per Ixx, N per Izz) to dimensional.
+def concise_lateral(values: dict, m, A, C, E, V, primed: bool) -> dict:
+    """Concise lateral derivatives (Y per unit mass, L per Ixx, N per Izz) to dimensional; numbers or numpy
+    arrays of one length (envelope/points.py), the same operations in the same order either way.
 
     Sideslip forms: Yv = Ybeta / V, Lv = Lbeta / V, Nv = Nbeta / V (beta = v / V).
     Primed (inertia-coupled) forms, L' = (C L + E N)/(AC - E^2),
@@ -152,8 +154,8 @@ def _from_derivatives(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[di
 
 
 def _from_concise(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[dict | None, dict | None]:
-    return (None if lon is None else concise_longitudinal(lon, x.m, x.B),  # type: ignore[arg-type]
-            None if lat is None else concise_lateral(lat, x.m, x.A, x.C, x.E, x.V, x.primed))  # type: ignore[arg-type]
+    return (None if lon is None else concise_longitudinal(lon, x.m, x.B),
+            None if lat is None else concise_lateral(lat, x.m, x.A, x.C, x.E, x.V, x.primed))
 
 
 def _from_coefficients(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[dict | None, dict | None]:

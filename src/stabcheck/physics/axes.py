@@ -16,19 +16,27 @@ from __future__ import annotations
 import numpy as np
 
 
-def rotation(alpha0):
-    """R(alpha0) as an array of shape (..., 2, 2). alpha0 [rad]."""
+# the order of the keys returned (the order of the stability-axis values in the reports)
+LONGITUDINAL_ORDER = ("Xu", "Xw", "Zu", "Zw", "Xudot", "Xwdot", "Zudot", "Zwdot", "Mu", "Mw", "Mudot", "Mwdot", "Xq", "Zq",
+                      "Mq")  # fmt: skip
+LATERAL_ORDER = ("Yv", "Yp", "Yr", "Lv", "Nv", "Lp", "Lr", "Np", "Nr")
+
+
+def _turn(c, s, x, z):
+    """R (x, z): the components of an x-z vector in the rotated axes, R = [[c, s], [-s, c]]."""
+    return c * x + s * z, c * z - s * x
+
+
+def _turn_both(c, s, xx, xz, zx, zz):
+    """R D R^T of D = [[xx, xz], [zx, zz]] (rows turned, then columns), as four arrays."""
+    (xx, zx), (xz, zz) = _turn(c, s, xx, zx), _turn(c, s, xz, zz)  # R D: each column turned
+    (xx, xz), (zx, zz) = _turn(c, s, xx, xz), _turn(c, s, zx, zz)  # (R D) R^T: each row turned
+    return xx, xz, zx, zz
+
+
+def _cos_sin(alpha0):
     alpha0 = np.asarray(alpha0, dtype=float)
-    c, s = np.cos(alpha0), np.sin(alpha0)
-    return np.stack([np.stack([c, s], -1), np.stack([-s, c], -1)], -2)
-
-
-def _pair(d, a, b):
-    return np.stack([np.asarray(d[a], float), np.asarray(d[b], float)], -1)
-
-
-def _block(d, a, b, c, e):
-    return np.stack([_pair(d, a, b), _pair(d, c, e)], -2)
+    return np.cos(alpha0), np.sin(alpha0)
 
 
 def longitudinal_to_stability(d: dict, alpha0) -> dict:
@@ -37,24 +45,18 @@ def longitudinal_to_stability(d: dict, alpha0) -> dict:
     ``d`` holds all of Xu Xw Xq Xudot Xwdot Zu Zw Zq Zudot Zwdot Mu Mw Mq Mudot Mwdot
     (body axes, any consistent units); returns the same keys in stability axes.
     [[Xu Xw],[Zu Zw]]_s = R [..]_b R^T; [Mu Mw]_s = [Mu Mw]_b R^T; [Xq Zq]_s = R [Xq Zq]_b;
-    the acceleration derivatives likewise; Mq is unchanged.
+    the acceleration derivatives likewise; Mq is unchanged. Entry by entry on arrays of any shape.
     """
-    r = rotation(alpha0)
-    rt = np.swapaxes(r, -1, -2)
-    force = r @ _block(d, "Xu", "Xw", "Zu", "Zw") @ rt
-    force_dot = r @ _block(d, "Xudot", "Xwdot", "Zudot", "Zwdot") @ rt
-    moment = (_pair(d, "Mu", "Mw")[..., None, :] @ rt)[..., 0, :]
-    moment_dot = (_pair(d, "Mudot", "Mwdot")[..., None, :] @ rt)[..., 0, :]
-    rate = (r @ _pair(d, "Xq", "Zq")[..., :, None])[..., 0]
+    c, s = _cos_sin(alpha0)
+    v = {k: np.asarray(x, float) for k, x in d.items()}
     out = {}
-    for name, block in (("", force), ("dot", force_dot)):
-        out["Xu" + name], out["Xw" + name] = block[..., 0, 0], block[..., 0, 1]
-        out["Zu" + name], out["Zw" + name] = block[..., 1, 0], block[..., 1, 1]
-    out["Mu"], out["Mw"] = moment[..., 0], moment[..., 1]
-    out["Mudot"], out["Mwdot"] = moment_dot[..., 0], moment_dot[..., 1]
-    out["Xq"], out["Zq"] = rate[..., 0], rate[..., 1]
-    out["Mq"] = np.asarray(d["Mq"], float)
-    return out
+    for name in ("", "dot"):
+        out["Xu" + name], out["Xw" + name], out["Zu" + name], out["Zw" + name] = _turn_both(
+            c, s, v["Xu" + name], v["Xw" + name], v["Zu" + name], v["Zw" + name])
+        out["Mu" + name], out["Mw" + name] = _turn(c, s, v["Mu" + name], v["Mw" + name])  # [Mu Mw] R^T = R [Mu Mw]
+    out["Xq"], out["Zq"] = _turn(c, s, v["Xq"], v["Zq"])
+    out["Mq"] = v["Mq"]
+    return {k: out[k] for k in LONGITUDINAL_ORDER}
 
 
 def lateral_to_stability(d: dict, A, C, E, alpha0) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray]:
@@ -64,22 +66,12 @@ def lateral_to_stability(d: dict, A, C, E, alpha0) -> tuple[dict, np.ndarray, np
     inertia, E = Ixz. [[Lp Lr],[Np Nr]]_s = R [..]_b R^T; [Lv Nv]_s = R [Lv Nv]_b;
     [Yp Yr]_s = R [Yp Yr]_b; [[A -E],[-E C]]_s = R [..]_b R^T. Returns (d_s, A_s, C_s, E_s).
     """
-    r = rotation(alpha0)
-    rt = np.swapaxes(r, -1, -2)
-    rates = r @ _block(d, "Lp", "Lr", "Np", "Nr") @ rt
-    side = (r @ _pair(d, "Lv", "Nv")[..., :, None])[..., 0]
-    force = (r @ _pair(d, "Yp", "Yr")[..., :, None])[..., 0]
+    c, s = _cos_sin(alpha0)
+    v = {k: np.asarray(x, float) for k, x in d.items()}
     A, C, E = (np.asarray(x, float) for x in (A, C, E))
-    inertia = r @ np.stack([np.stack([A, -E], -1), np.stack([-E, C], -1)], -2) @ rt
-    out = {
-        "Yv": np.asarray(d["Yv"], float),
-        "Yp": force[..., 0],
-        "Yr": force[..., 1],
-        "Lv": side[..., 0],
-        "Nv": side[..., 1],
-        "Lp": rates[..., 0, 0],
-        "Lr": rates[..., 0, 1],
-        "Np": rates[..., 1, 0],
-        "Nr": rates[..., 1, 1],
-    }
-    return out, inertia[..., 0, 0], inertia[..., 1, 1], -inertia[..., 0, 1]
+    out = {"Yv": v["Yv"]}
+    out["Lp"], out["Lr"], out["Np"], out["Nr"] = _turn_both(c, s, v["Lp"], v["Lr"], v["Np"], v["Nr"])
+    out["Lv"], out["Nv"] = _turn(c, s, v["Lv"], v["Nv"])
+    out["Yp"], out["Yr"] = _turn(c, s, v["Yp"], v["Yr"])
+    A_s, minus_E, _, C_s = _turn_both(c, s, A, -E, -E, C)
+    return {k: out[k] for k in LATERAL_ORDER}, A_s, C_s, -minus_E

@@ -94,9 +94,49 @@ def lateral_matrices(d: dict, m, A, C, E, U0, W0, theta0, g):
     return mass, stiffness
 
 
+# A 3 x 3 block with |det| below this fraction of Hadamard's bound (the product of its rows' lengths) is
+# near singular: Cramer's rule would lose the digits LU with pivoting keeps, so LAPACK solves that row.
+NEAR_SINGULAR = 2.0**-30
+
+
 def state_matrix(mass, stiffness):
-    """x' = M^-1 K x: the state matrix, shape (..., 4, 4). [1/s]"""
-    return np.linalg.solve(mass, stiffness)
+    """x' = M^-1 K x: the state matrix, shape (..., 4, 4) [1/s]; numpy.linalg.LinAlgError for a singular M.
+
+    Both mass matrices of this module have the form [[M3, 0], [0, 1]] (the last state is an attitude
+    whose equation has no inertia term), so M^-1 K is M3^-1 K[0:3] above K[3]. M3^-1 is adj(M3) / det(M3)
+    (Cramer's rule; Horn & Johnson, Matrix Analysis, 2nd ed., section 0.8.2), written out entry by entry
+    with +, - and * of doubles, so a row gives the same bits alone or in any stack, and a stack of n costs
+    about 40 array operations instead of n LAPACK calls. A row whose M3 is near singular (|det| at most
+    NEAR_SINGULAR times Hadamard's bound, or not finite) and a mass matrix of any other form are solved by
+    numpy.linalg.solve, which raises for a singular one as before.
+    """
+    mass, stiffness = np.asarray(mass, float), np.asarray(stiffness, float)
+    if mass.shape[-2:] != (4, 4) or mass.shape != stiffness.shape or not _bordered(mass):
+        return np.linalg.solve(mass, stiffness)
+    shape = mass.shape
+    mass, stiffness = mass.reshape(-1, 4, 4), stiffness.reshape(-1, 4, 4)
+    (a, b, c), (d, e, f), (g, h, i) = [[mass[:, r, k] for k in range(3)] for r in range(3)]
+    # cofactors C_rk = (-1)^(r+k) det(M3 without row r and column k); adj(M3)[k][r] = C_rk
+    cof = ((e * i - f * h, f * g - d * i, d * h - e * g),
+           (c * h - b * i, a * i - c * g, b * g - a * h),
+           (b * f - c * e, c * d - a * f, a * e - b * d))  # fmt: skip
+    out = np.empty(mass.shape)
+    with np.errstate(all="ignore"):
+        det = a * cof[0][0] + b * cof[0][1] + c * cof[0][2]
+        bound = np.sqrt((a * a + b * b + c * c) * (d * d + e * e + f * f) * (g * g + h * h + i * i))
+        for r in range(3):
+            out[:, r, :] = (cof[0][r][:, None] * stiffness[:, 0, :] + cof[1][r][:, None] * stiffness[:, 1, :]
+                            + cof[2][r][:, None] * stiffness[:, 2, :]) / det[:, None]  # fmt: skip
+    out[:, 3, :] = stiffness[:, 3, :]
+    suspect = ~(np.abs(det) > NEAR_SINGULAR * bound)  # NaN included
+    if suspect.any():
+        out[suspect] = np.linalg.solve(mass[suspect], stiffness[suspect])
+    return out.reshape(shape)
+
+
+def _bordered(mass: np.ndarray) -> bool:
+    """Whether every matrix of the stack is [[M3, 0], [0, 1]]: last row and column (0, 0, 0, 1)."""
+    return bool(np.all(mass[..., 3, :3] == 0) and np.all(mass[..., :3, 3] == 0) and np.all(mass[..., 3, 3] == 1))
 
 
 def eigen(state):

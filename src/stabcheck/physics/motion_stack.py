@@ -53,12 +53,12 @@ def _solve_rows(mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, error
     n = mass.shape[0]
     bad = np.zeros(n, bool)
     try:
-        state = np.linalg.solve(mass, stiffness)
+        state = equations.state_matrix(mass, stiffness)
     except np.linalg.LinAlgError:
         state = np.empty_like(stiffness)
         for k in range(n):
             try:
-                state[k] = np.linalg.solve(mass[k], stiffness[k])
+                state[k] = equations.state_matrix(mass[k], stiffness[k])
             except np.linalg.LinAlgError as exc:
                 bad[k] = True
                 errors.setdefault(int(rows[k]), str(exc))
@@ -89,13 +89,20 @@ def _solve_rows(mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, error
 
 
 def _rotate(vectors: np.ndarray, alpha0: np.ndarray, rows: tuple) -> np.ndarray:
-    """Eigenvectors with components ``rows`` rotated from body to stability axes (SPEC 1.4); unchanged at alpha0 0."""
+    """Eigenvectors with components ``rows`` rotated from body to stability axes (SPEC 1.4); a row at alpha0 0 is
+    unchanged (``vectors`` itself when every row is)."""
+    level = alpha0 == 0
+    if level.all():
+        return vectors
     cos, sin = np.cos(alpha0)[:, None], np.sin(alpha0)[:, None]
     i, j = rows
+    x, z = vectors[:, i], vectors[:, j]
     out = vectors.copy()
-    out[:, i] = cos * vectors[:, i] + sin * vectors[:, j]
-    out[:, j] = -sin * vectors[:, i] + cos * vectors[:, j]
-    return np.where((alpha0 == 0)[:, None, None], vectors, out)
+    out[:, i] = cos * x + sin * z
+    out[:, j] = -sin * x + cos * z
+    if level.any():
+        out[level] = vectors[level]
+    return out
 
 
 def python_quotient(a: np.ndarray, b: np.ndarray) -> np.ndarray:

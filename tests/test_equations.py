@@ -42,8 +42,10 @@ def test_state_matrices_of_the_reference_aircraft(name):
     c = load_file(REFERENCE / name).conditions[0]
     U0, W0, theta0 = c.V * np.cos(c.alpha0), c.V * np.sin(c.alpha0), c.alpha0 + c.gamma0
     mass = c.mass
-    pairs = [equations.longitudinal_matrices(c.longitudinal, mass.m, mass.B, U0, W0, theta0, c.g),
-             equations.lateral_matrices(c.lateral, mass.m, mass.A, mass.C, mass.E, U0, W0, theta0, c.g)]
+    pairs = [
+        equations.longitudinal_matrices(c.longitudinal, mass.m, mass.B, U0, W0, theta0, c.g),
+        equations.lateral_matrices(c.lateral, mass.m, mass.A, mass.C, mass.E, U0, W0, theta0, c.g),
+    ]
     for (M, K), (A, _, _) in zip(pairs, statespace.state_matrices(c).values(), strict=True):
         expected = np.linalg.solve(M, K)
         np.testing.assert_array_equal(A, equations.state_matrix(M, K))  # what export writes is the engine's

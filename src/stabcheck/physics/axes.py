@@ -15,10 +15,9 @@ from __future__ import annotations
 
 import numpy as np
 
-
 # the order of the keys returned (the order of the stability-axis values in the reports)
-LONGITUDINAL_ORDER = ("Xu", "Xw", "Zu", "Zw", "Xudot", "Xwdot", "Zudot", "Zwdot", "Mu", "Mw", "Mudot", "Mwdot", "Xq", "Zq",
-                      "Mq")  # fmt: skip
+LONGITUDINAL_ORDER = ("Xu", "Xw", "Zu", "Zw", "Xudot", "Xwdot", "Zudot", "Zwdot", "Mu", "Mw", "Mudot", "Mwdot",
+                      "Xq", "Zq", "Mq")  # fmt: skip
 LATERAL_ORDER = ("Yv", "Yp", "Yr", "Lv", "Nv", "Lp", "Lr", "Np", "Nr")
 
 
@@ -52,7 +51,8 @@ def longitudinal_to_stability(d: dict, alpha0) -> dict:
     out = {}
     for name in ("", "dot"):
         out["Xu" + name], out["Xw" + name], out["Zu" + name], out["Zw" + name] = _turn_both(
-            c, s, v["Xu" + name], v["Xw" + name], v["Zu" + name], v["Zw" + name])
+            c, s, v["Xu" + name], v["Xw" + name], v["Zu" + name], v["Zw" + name]
+        )
         out["Mu" + name], out["Mw" + name] = _turn(c, s, v["Mu" + name], v["Mw" + name])  # [Mu Mw] R^T = R [Mu Mw]
     out["Xq"], out["Zq"] = _turn(c, s, v["Xq"], v["Zq"])
     out["Mq"] = v["Mq"]

@@ -63,20 +63,21 @@ def content_fractions(vector, motion: str) -> dict:
 
 
 def penalties(fractions: dict | None, n: int) -> np.ndarray:
-    """(N, 4 roots, 7 modes): how far each root's content lies outside each mode's window, in [0, 1] per fraction."""
-    out = np.zeros((n, 4, 7))
+    """(4 roots, 7 modes, N): how far each root's content lies outside each mode's window, in [0, 1] per fraction.
+
+    Root-major (each (root, mode) a contiguous row of N), as physics.identify gathers them."""
+    out = np.zeros((4, 7, n))
     if fractions is None:
         return out
     for code, windows in CONTENT_WINDOWS.items():
         for key, low, high in windows:
             if key not in fractions:
                 continue
-            value = fractions[key]
+            value = fractions[key].T  # (4 roots, N)
             below = np.clip(low - value, 0, None) / low if low > 0 else 0.0
             above = np.clip(value - high, 0, None) / (1 - high) if high < 1 else 0.0
-            out[:, :, code] += below + above
+            out[:, code, :] += below + above
     return out
-
 
 
 SUBSETS = np.array([[(s >> r) & 1 for r in range(4)] for s in range(16)], bool)  # (16, 4): subset s holds root r
@@ -84,9 +85,8 @@ BITS = 1 << np.arange(4)
 
 
 def subset_extremes(value: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(N, 16) least and greatest of ``value`` (N, 4) over each subset of the four roots (inf, -inf when empty).
-
-    Built as (16, N) rows (contiguous) and returned as (N, 16) views."""
+    """(16, N) least and greatest of ``value`` (N, 4) over each subset of the four roots (inf, -inf when empty),
+    each subset a contiguous row."""
     n = value.shape[0]
     columns = np.ascontiguousarray(value.T)  # (4, N)
     low, high = np.empty((16, n)), np.empty((16, n))
@@ -96,4 +96,4 @@ def subset_extremes(value: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         rest = subset & (subset - 1)
         np.minimum(low[rest], columns[bit], out=low[subset])
         np.maximum(high[rest], columns[bit], out=high[subset])
-    return low.T, high.T
+    return low, high

@@ -103,14 +103,17 @@ class StackAssignment:
 
 
 def _distances(roots: np.ndarray, targets: np.ndarray) -> np.ndarray:
-    """(N, 4 roots, 4 slots) relative distance |z - a| / max(|z|, |a|, floor); 1 for a non-finite a."""
-    floor = 1e-3 * np.maximum(by_columns.greatest(np.abs(roots)), 1e-12)[:, None, None]
-    z, a = roots[:, :, None], targets[:, None, :]
+    """(4 roots, 4 slots, N) relative distance |z - a| / max(|z|, |a|, floor); 1 for a non-finite a.
+
+    Root-major (each (root, slot) a contiguous row of N), as _reading_costs gathers them."""
+    z, a = np.ascontiguousarray(roots.T), np.ascontiguousarray(targets.T)  # (4, N)
+    modulus = np.abs(z)
+    floor = 1e-3 * np.maximum(by_columns.greatest(modulus.T), 1e-12)
     finite = np.isfinite(a.real) & np.isfinite(a.imag)
     a_safe = np.where(finite, a, 0)
-    scale = np.maximum(np.maximum(np.abs(z), np.abs(a_safe)), floor)
-    distance = np.abs(z - a_safe) / scale
-    return distance if finite.all() else np.where(finite, distance, 1.0)
+    scale = np.maximum(np.maximum(modulus[:, None, :], np.abs(a_safe)[None, :, :]), floor)
+    distance = np.abs(z[:, None, :] - a_safe[None, :, :]) / scale
+    return distance if finite.all() else np.where(finite[None, :, :], distance, 1.0)
 
 
 def _mode_summary(roots: np.ndarray, codes: np.ndarray, motion: str, modulus: np.ndarray | None = None,
@@ -149,26 +152,30 @@ def _verdicts_differ(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def _reading_costs(tables: dict, g: int, distance: np.ndarray, penalty: np.ndarray | None, extremes: list,
                    motion: str) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
-    """(valid readings of pattern g, (rows, valid readings) costs) of the rows given (distance (n, 16),
-    penalty (n, 28) or None, extremes [(low, high) (n, 16)] per CONTENT_ORDER entry)."""
+    """(valid readings of pattern g, (valid readings, n) costs) of the n conditions given: distance (16, n),
+    penalty (28, n) or None, extremes [(low, high) (16, n)] per CONTENT_ORDER entry (rows contiguous, so each
+    gather below takes whole rows; the four terms of a reading are added left to right)."""
     valid = np.flatnonzero(tables["valid"][g])
-    k, rows = len(valid), distance.shape[0]
-    cost = by_columns.total(np.take(distance, DISTANCE_INDEX[valid].reshape(-1), axis=1).reshape(rows, k, 4))
-    if penalty is None:
-        content = np.zeros((rows, k))
-    else:
-        index = tables["content"][g, valid].reshape(-1)
-        content = by_columns.total(np.take(penalty, index, axis=1).reshape(rows, k, 4))
-    order = np.zeros((rows, k))
+
+    def summed(x: np.ndarray, index: np.ndarray) -> np.ndarray:  # index (k, 4): rows of x added per reading
+        out = x[index[:, 0]]
+        for p in range(1, 4):
+            out += x[index[:, p]]
+        return out
+
+    cost = summed(distance, DISTANCE_INDEX[valid])
+    if penalty is not None:
+        cost += W_CONTENT * summed(penalty, tables["content"][g, valid])
+    order = np.zeros(cost.shape)
     for (_, more, less), (low, high) in zip(CONTENT_ORDER[motion], extremes, strict=True):
         if low is None:
             continue
-        low_of_more = np.take(low, tables["subsets"][(tuple(more), 0)][g, valid], axis=1)
-        high_of_less = np.take(high, tables["subsets"][(tuple(less), 1)][g, valid], axis=1)
+        low_of_more = low[tables["subsets"][(tuple(more), 0)][g, valid]]
+        high_of_less = high[tables["subsets"][(tuple(less), 1)][g, valid]]
         both = np.isfinite(low_of_more) & np.isfinite(high_of_less)
         order += np.where(both, np.clip(high_of_less - low_of_more, 0, 1), 0.0)
-    cost = cost + W_CONTENT * content + W_ORDER * order
-    cost = cost + COUPLED_PRIOR[motion] * tables["coupled"][g, valid]
+    cost += W_ORDER * order
+    cost += (COUPLED_PRIOR[motion] * tables["coupled"][g, valid])[:, None]
     return valid, cost
 
 
@@ -204,11 +211,11 @@ def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssig
     pattern_codes = tables["codes"]
     codes = pattern_codes[inverse]  # (N, 24, 4)
 
-    distance = _distances(safe, targets).reshape(n, 16)  # (N, 4 roots x 4 slots)
+    distance = _distances(safe, targets).reshape(16, n)  # (4 roots x 4 slots, N)
     fractions = None
     if vectors is not None:
         fractions = content_stack(np.asarray(vectors, complex).reshape(-1, 4, 4), motion)
-    penalty = None if fractions is None else penalties(fractions, n).reshape(n, 28)  # (N, 4 roots x 7 modes)
+    penalty = None if fractions is None else penalties(fractions, n).reshape(28, n)  # (4 roots x 7 modes, N)
     extremes = [(None, None) if fractions is None else subset_extremes(fractions[key])
                 for key, _, _ in CONTENT_ORDER[motion]]  # fmt: skip
     cost = np.full((n, 24), np.inf)
@@ -217,13 +224,14 @@ def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssig
             continue
         if len(keys) == 1:
             valid, values = _reading_costs(tables, g, distance, penalty, extremes, motion)
-            cost[:, valid] = values
+            cost[:, valid] = values.T
             continue
         sel = np.flatnonzero(inverse == g)
-        part = [(None if low is None else low[sel], None if high is None else high[sel]) for low, high in extremes]
-        valid, values = _reading_costs(tables, g, distance[sel], None if penalty is None else penalty[sel], part,
-                                       motion)  # fmt: skip
-        cost[np.ix_(sel, valid)] = values
+        part = [(None if low is None else low[:, sel], None if high is None else high[:, sel])
+                for low, high in extremes]  # fmt: skip
+        valid, values = _reading_costs(tables, g, distance[:, sel], None if penalty is None else penalty[:, sel],
+                                       part, motion)  # fmt: skip
+        cost[np.ix_(sel, valid)] = values.T
     cost[~finite] = np.inf
 
     every = np.arange(n)

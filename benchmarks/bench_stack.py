@@ -7,7 +7,7 @@ Run from the repository root:
     PYTHONPATH=src python benchmarks/bench_stack.py --speed    # 1. and 2. only, best of 5 (a shared machine)
 
 Prints the machine (nproc, CPU model, numpy version, BLAS), then:
-1. the whole in-process pipeline (matrices -> roots and eigenvectors -> naming -> asymptotic ->
+1. the whole in-process pipeline (matrices -> roots and eigenvectors (physics.eigenvectors) -> naming -> asymptotic ->
    characteristics -> notes rules -> safety post-check; engine.evaluate_stack) on 100 000 perturbed
    747 conditions, against numpy.linalg.eigvals of the same two state-matrix stacks;
 2. the same under the MIL-F-8785C profile;
@@ -34,7 +34,7 @@ sys.path.insert(0, str(ROOT / "src"))
 from stabcheck import engine
 from stabcheck.config import default_config
 from stabcheck.io.aircraft_file import load_file
-from stabcheck.physics import equations
+from stabcheck.physics import eigenvectors, equations
 from stabcheck.physics.stack import CHUNK, ConditionStack
 from stabcheck.rules import Grading
 
@@ -92,6 +92,11 @@ def speed(n: int, repeats: int = 3) -> None:
     vectors = best_of(lambda: (np.linalg.eig(lon), np.linalg.eig(lat)), repeats)
     print(f"numpy.linalg.eig (with eigenvectors, the pipeline's floor): {vectors / n * 1e6:.1f} µs/condition, "
           f"{vectors / floor:.1f}x eigvals")  # fmt: skip
+    mine = best_of(lambda: (eigenvectors.eig_stack(lon), eigenvectors.eig_stack(lat)), repeats)
+    fallback = [float(eigenvectors.eig_stack(state)[2].mean()) for state in (lon, lat)]
+    print(f"eigvals and eigenvectors from the roots (physics.eigenvectors, the pipeline's): {mine / n * 1e6:.1f} "
+          f"µs/condition, {mine / floor:.1f}x eigvals; LAPACK's eig on {fallback[0]:.2%} (longitudinal), "
+          f"{fallback[1]:.2%} (lateral) of the rows")  # fmt: skip
     for profile, grading in (("notes", None), ("mil-f-8785c", Grading("III", "B"))):
         config = default_config(profile)
         seconds = best_of(lambda: engine.evaluate_stack(stack, config, grading), max(repeats - 1, 2))  # noqa: B023

@@ -78,8 +78,9 @@ class StackAssignment:
     ``unidentified`` (N,) bool; ``reading`` (N,) index of the chosen
     permutation in patterns.PERMUTATIONS; ``cost`` (N,) its cost; ``rival`` (N,) the
     ambiguous rival's permutation (-1 when none) and ``rival_cost`` (N,);
-    ``costs`` (N, 24) every reading's cost (inf when impossible); ``codes``
-    (N, 24, 4) every reading's mode per root.
+    ``costs`` (N, 24) every reading's cost (inf when impossible); ``pattern``
+    (N,) the row's pairing pattern in ``pattern_codes`` (P, 24, 4), every reading's
+    mode per root of each pattern (not per row: ``codes_of(i)`` gives row i's).
     """
 
     motion: str
@@ -93,7 +94,12 @@ class StackAssignment:
     rival: np.ndarray
     rival_cost: np.ndarray
     costs: np.ndarray
-    codes: np.ndarray
+    pattern: np.ndarray
+    pattern_codes: np.ndarray
+
+    def codes_of(self, i: int) -> np.ndarray:
+        """(24, 4): every reading's mode code per root of row ``i``."""
+        return self.pattern_codes[self.pattern[i]]
 
     def assignment(self, i: int):
         """The per-condition physics.readings.Assignment of row ``i``, with its messages."""
@@ -209,7 +215,6 @@ def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssig
     inverse = inverse.reshape(-1)
     tables = pattern_tables(patterns, motion)
     pattern_codes = tables["codes"]
-    codes = pattern_codes[inverse]  # (N, 24, 4)
 
     distance = _distances(safe, targets).reshape(16, n)  # (4 roots x 4 slots, N)
     fractions = None
@@ -267,4 +272,4 @@ def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssig
     word = words_stack(safe, mode, motion, modulus)
     word[unidentified] = NO_WORD
     return StackAssignment(motion, roots, mode, word, ambiguous, unidentified, best, best_cost, rival,
-                           rival_cost, cost, codes)  # fmt: skip
+                           rival_cost, cost, inverse, pattern_codes)  # fmt: skip

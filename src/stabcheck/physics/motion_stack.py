@@ -2,8 +2,8 @@
 
 ``analyse_motion`` takes the rows of a ConditionStack that give one motion's derivatives through
 
-    matrices (equations.py) -> M^-1 K -> eig (roots, eigenvectors; a row that fails gets a benign
-    stand-in and its error) -> stability axes (axes.py) -> non-dimensional parameters
+    matrices (equations.py) -> M^-1 K -> roots and eigenvectors (eigenvectors.eig_stack; a row
+    that fails gets a benign stand-in and its error) -> stability axes (axes.py) -> non-dimensional parameters
     (nondimensional.py) -> the notes' asymptotic roots (asymptotic.py) -> the scored naming
     (identify.identify_stack) -> characteristics per mode (characteristics.characteristics_modes)
 
@@ -22,6 +22,7 @@ import numpy as np
 from stabcheck.physics import asymptotic, axes, equations, identify, mode_codes, nondimensional
 from stabcheck.physics import rows as by_columns
 from stabcheck.physics.characteristics import characteristics_modes
+from stabcheck.physics.eigenvectors import eig_stack
 from stabcheck.vocabulary import DUTCH_ROLL, MOTIONS, PHUGOID, ROLL_SPIRAL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
 
 if TYPE_CHECKING:
@@ -48,8 +49,9 @@ class MotionStack:
 
 
 def _solve_rows(mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, errors: dict):
-    """State matrices M^-1 K of the rows, eigenvalues and eigenvectors; a row that fails gets a benign stand-in
-    and its LinAlgError text in ``errors`` (row index -> text), so it affects no other row."""
+    """State matrices M^-1 K of the rows, eigenvalues and eigenvectors (physics.eigenvectors.eig_stack: LAPACK's
+    roots, the vectors from them, LAPACK's vectors where those are not accurate); a row that fails gets a benign
+    stand-in and its LinAlgError text in ``errors`` (row index -> text), so it affects no other row."""
     n = mass.shape[0]
     bad = np.zeros(n, bool)
     try:
@@ -71,13 +73,14 @@ def _solve_rows(mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, error
         bad[j] = True
     state[bad] = np.diag([-1.0, -2.0, -3.0, -4.0])
     try:
-        values, vectors = np.linalg.eig(state)
-    except np.linalg.LinAlgError:  # no convergence in some row: find it
+        values, vectors, _ = eig_stack(state)
+    except np.linalg.LinAlgError:  # no convergence in some row: find it (each row as a stack of one: the same bits)
         values = np.empty((n, 4), complex)
         vectors = np.empty((n, 4, 4), complex)
         for k in range(n):
             try:
-                values[k], vectors[k] = np.linalg.eig(state[k])
+                one = eig_stack(state[k : k + 1])
+                values[k], vectors[k] = one[0][0], one[1][0]
             except np.linalg.LinAlgError as exc:
                 errors.setdefault(int(rows[k]), str(exc))
                 bad[k] = True
@@ -248,7 +251,9 @@ def _scatter_tree(x, rows, n):
 
 def _scatter_motion(m: MotionStack, rows: np.ndarray, n: int) -> MotionStack:
     a = m.assignment
-    fields = {k: _scatter_tree(getattr(a, k), rows, n) for k in a.__dataclass_fields__ if k != "motion"}
+    fields = {k: _scatter_tree(getattr(a, k), rows, n) for k in a.__dataclass_fields__
+              if k not in ("motion", "pattern_codes")}  # fmt: skip
+    fields["pattern_codes"] = a.pattern_codes
     fields["unidentified"][np.setdiff1d(np.arange(n), rows)] = True
     present = np.zeros(n, bool)
     present[rows] = True

@@ -95,7 +95,7 @@ def _assignment_of(stack: StackAssignment, i: int) -> Assignment:
     notes = _word_notes(roots, modes, words, stack.motion)
     ambiguous: dict = {}
     if stack.rival[i] >= 0:
-        rival = stack.codes[i, stack.rival[i]]
+        rival = stack.codes_of(i)[stack.rival[i]]
         names = [MODE_NAMES[c] for c in np.flatnonzero(stack.ambiguous[i])]
         first = describe_reading(roots, codes, stack.motion)
         second = describe_reading(roots, rival, stack.motion)

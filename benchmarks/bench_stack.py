@@ -35,7 +35,7 @@ from stabcheck import engine
 from stabcheck.config import default_config
 from stabcheck.io.aircraft_file import load_file
 from stabcheck.physics import eigenvectors, equations
-from stabcheck.physics.stack import CHUNK, ConditionStack
+from stabcheck.physics.stack import CHUNK, ConditionStack, chunks
 from stabcheck.rules import Grading
 
 CASE = ROOT / "aircraft" / "boeing-747-cruise.yaml"
@@ -92,9 +92,11 @@ def speed(n: int, repeats: int = 3) -> None:
     vectors = best_of(lambda: (np.linalg.eig(lon), np.linalg.eig(lat)), repeats)
     print(f"numpy.linalg.eig (with eigenvectors, the pipeline's floor): {vectors / n * 1e6:.1f} µs/condition, "
           f"{vectors / floor:.1f}x eigvals")  # fmt: skip
-    mine = best_of(lambda: (eigenvectors.eig_stack(lon), eigenvectors.eig_stack(lat)), repeats)
+    pieces = [state[start:stop] for state in (lon, lat) for start, stop in chunks(n)]  # as the pipeline takes them
+    mine = best_of(lambda: [eigenvectors.eig_stack(piece) for piece in pieces], repeats)
     fallback = [float(eigenvectors.eig_stack(state)[2].mean()) for state in (lon, lat)]
-    print(f"eigvals and eigenvectors from the roots (physics.eigenvectors, the pipeline's): {mine / n * 1e6:.1f} "
+    print(f"eigvals and eigenvectors from the roots (physics.eigenvectors, the pipeline's, in chunks of {CHUNK}): "
+          f"{mine / n * 1e6:.1f} "
           f"µs/condition, {mine / floor:.1f}x eigvals; LAPACK's eig on {fallback[0]:.2%} (longitudinal), "
           f"{fallback[1]:.2%} (lateral) of the rows")  # fmt: skip
     for profile, grading in (("notes", None), ("mil-f-8785c", Grading("III", "B"))):

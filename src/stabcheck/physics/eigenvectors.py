@@ -18,8 +18,8 @@ where it is not accurate takes LAPACK's vectors (below), so the choice costs onl
 All arithmetic is real (A is real; B's imaginary part is -Im(lambda) on the diagonal only), with +, -
 and * of IEEE doubles, each rounded once, element by element, on one contiguous array per root slot:
 a row gives the same bits alone or in any stack, on any machine (no fused multiply-add: numpy's
-complex product may fuse). The conjugate root gets the conjugate vector, as the arithmetic is the
-same with the signs of the imaginary parts flipped.
+complex product may fuse). The second root of a conjugate pair takes the conjugate of the first's
+vector (A is real), which is not computed again where every row of the stack has a pair there.
 
 Scale as LAPACK's (dgeev): unit Euclidean norm, the component of greatest modulus real (here also
 positive; LAPACK leaves its sign). Every consumer in stabcheck is invariant under a complex scale of
@@ -170,12 +170,23 @@ def adjugate_vectors(state: np.ndarray, values: np.ndarray) -> tuple[np.ndarray,
         scale = np.maximum(np.abs(entries).max(axis=0), np.sqrt(lam_re * lam_re + lam_im * lam_im).max(axis=0))
     vectors = np.empty((4, 4, n), complex)  # (state, root, N)
     ok = _gaps(lam) >= GAP * scale
+    accepted = np.empty((4, n), bool)
     for k in range(4):
+        # the second root of a pair (eigvals gives it after the first, Im < 0, the exact conjugate) takes the
+        # conjugate of the first's vector: a rule on the row's roots alone; not computed when every row has it
+        second = (lam_im[k] < 0) & (lam[k] == lam[k - 1].conj()) if k else np.zeros(n, bool)
+        if k and second.all():
+            vectors[:, k] = vectors[:, k - 1].conj()
+            accepted[k] = accepted[k - 1]
+            continue
         vr, vi, length = _unit(_cofactors_of_row3(a, lam_re[k], lam_im[k]))
-        ok[k] &= _accepted(a, lam_re[k], lam_im[k], scale, vr, vi, length)
+        accepted[k] = _accepted(a, lam_re[k], lam_im[k], scale, vr, vi, length)
         for i in range(4):
             vectors[i, k].real, vectors[i, k].imag = vr[i], vi[i]
-    return vectors.transpose(2, 0, 1), ok.T
+        if second.any():
+            vectors[:, k, second] = vectors[:, k - 1, second].conj()
+            accepted[k, second] = accepted[k - 1, second]
+    return vectors.transpose(2, 0, 1), (ok & accepted).T
 
 
 def eig_stack(state: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

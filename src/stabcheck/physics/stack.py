@@ -5,7 +5,7 @@ quantity (V, rho, g, CL, alpha0, gamma0, m, A, B, C, E, S, c, b, CLa) and one
 (N, keys) array of dimensional derivatives per motion, with a presence mask per
 motion (NaN where absent). ``analyse_stack`` takes it through
 
-    matrices (equations.py) -> M^-1 K -> eig (roots, eigenvectors) -> stability
+    matrices (equations.py) -> M^-1 K -> roots and eigenvectors (eigenvectors.py) -> stability
     axes (axes.py) -> non-dimensional parameters (nondimensional.py) -> the notes'
     asymptotic roots (asymptotic.py) -> the scored naming (identify.identify_stack)
     -> characteristics per mode (characteristics.characteristics_stack)

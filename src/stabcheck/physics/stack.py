@@ -225,10 +225,12 @@ def _non_finite(sa: StackAnalysis) -> dict:
     out: dict = {}
     if not checks:
         return out
-    table = np.stack(checks, 1)
-    for i in np.flatnonzero(table.any(axis=1)):
+    flagged = np.zeros(n, bool)
+    for check in checks:
+        flagged |= check
+    for i in np.flatnonzero(flagged):  # the first check that flags the row names it
         if int(i) not in sa.errors:
-            out[int(i)] = names[int(np.argmax(table[i]))]
+            out[int(i)] = next(name for name, check in zip(names, checks, strict=True) if check[i])
     return out
 
 

@@ -42,8 +42,11 @@ def words_stack(roots: np.ndarray, mode: np.ndarray, motion: str, modulus: np.nd
     real = np.abs(roots.imag) <= REAL_TOLERANCE * modulus
     coupled = COUPLED_CODE[motion]
     has_coupled = by_columns.any4(mode == coupled)
-    every = np.arange(n)
     positive = roots.real > 0
+    # each pair of roots i < j within NEAR_REPEATED of each other (a mode with exactly two roots is one pair)
+    with np.errstate(invalid="ignore"):
+        close = {(i, j): np.abs(roots[:, i] - roots[:, j]) <= NEAR_REPEATED * np.maximum(modulus[:, i], modulus[:, j])
+                 for i in range(4) for j in range(i + 1, 4)}  # fmt: skip
     for code in (*BASE[motion], coupled):
         member = mode == code
         present = by_columns.any4(member)
@@ -57,16 +60,10 @@ def words_stack(roots: np.ndarray, mode: np.ndarray, motion: str, modulus: np.nd
             w = np.where(all_real, np.where(divergent, DIVERGENT, OVERDAMPED), NORMAL)
         else:
             w = np.full(n, NORMAL)
-        two = by_columns.count(member) == 2
-        # The first two members (only rows with exactly two are judged).
-        first = np.argmax(member, axis=1)
-        rest = member.copy()
-        rest[every, first] = False
-        second = np.argmax(rest, axis=1)
-        z1, z2 = roots[every, first], roots[every, second]
-        m1, m2 = modulus[every, first], modulus[every, second]
-        with np.errstate(invalid="ignore"):
-            near = two & (np.abs(z1 - z2) <= NEAR_REPEATED * np.maximum(m1, m2))
+        near = np.zeros(n, bool)  # only rows with exactly two members are judged: their one pair
+        for (i, j), pair_close in close.items():
+            near |= member[:, i] & member[:, j] & pair_close
+        near &= by_columns.count(member) == 2
         w = np.where(near, NEAR_REPEATED_WORD, w)
         word[:, code] = np.where(present, w, NO_WORD)
     if motion == LATERAL:

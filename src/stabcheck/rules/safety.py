@@ -126,14 +126,16 @@ def enforce_safety(inputs, verdicts: list) -> list:
             chosen = [k for k in of_motion if verdicts[k].rule.id in wanted] or of_motion[:1]
             chosen_rules.append(chosen[0])
         target = np.array(chosen_rules)
+        failed = passed = None  # the verdicts as (N, rules) tables, built again after a check is made to fail
         for k in range(roots.shape[1]):
             with np.errstate(invalid="ignore"):
                 divergent = present & (roots[:, k].real > 0)
             if not divergent.any():
                 continue
             who = owner[:, k]  # -1 indexes the last row: unidentified
-            failed = np.stack([v.passed == FAIL for v in verdicts], 1)
-            passed = np.stack([v.passed == PASS for v in verdicts], 1)
+            if failed is None or passed is None:
+                failed = np.stack([v.passed == FAIL for v in verdicts], 1)
+                passed = np.stack([v.passed == PASS for v in verdicts], 1)
             covered = (failed & cover[who]).any(axis=1) | (passed & allow[who]).any(axis=1)
             need = divergent & ~covered
             if not need.any():
@@ -141,6 +143,7 @@ def enforce_safety(inputs, verdicts: list) -> list:
             value = roots[:, k].real
             for j in np.unique(target[who[need]]):
                 _fail(verdicts[j], need & (target[who] == j), value, RootWhy(roots[:, k].copy(), owner[:, k].copy()))
+            failed = passed = None
     lateral = inputs.motion["lateral"]
     with np.errstate(invalid="ignore"):
         roots = inputs.roots["lateral"]

@@ -90,7 +90,7 @@ def speed(n: int, repeats: int = 3) -> None:
     floor = best_of(lambda: (np.linalg.eigvals(lon), np.linalg.eigvals(lat)), repeats)
     print(f"numpy.linalg.eigvals of the two {n}-matrix stacks: {floor:.3f} s ({floor / n * 1e6:.1f} µs/condition)")
     vectors = best_of(lambda: (np.linalg.eig(lon), np.linalg.eig(lat)), repeats)
-    print(f"numpy.linalg.eig (with eigenvectors, the pipeline's floor): {vectors / n * 1e6:.1f} µs/condition, "
+    print(f"numpy.linalg.eig (LAPACK's eigenvectors, for comparison): {vectors / n * 1e6:.1f} µs/condition, "
           f"{vectors / floor:.1f}x eigvals")  # fmt: skip
     pieces = [state[start:stop] for state in (lon, lat) for start, stop in chunks(n)]  # as the pipeline takes them
     mine = best_of(lambda: [eigenvectors.eig_stack(piece) for piece in pieces], repeats)

@@ -238,8 +238,8 @@ def test_json_run_imports_neither_rich_nor_scipy_nor_matplotlib():
     code = ("import runpy, sys\n"
             f"sys.argv = ['stabcheck', '--format', 'json', {B747!r}]\n"
             "try:\n    runpy.run_module('stabcheck', run_name='__main__')\nexcept SystemExit:\n    pass\n"
-            "print(sorted({m.split('.')[0] for m in sys.modules} & {'rich', 'scipy', 'matplotlib', 'pandas', 'difflib'}),"
-            " file=sys.stderr)\n")  # fmt: skip
+            "print(sorted({m.split('.')[0] for m in sys.modules}"
+            " & {'rich', 'scipy', 'matplotlib', 'pandas', 'difflib'}), file=sys.stderr)\n")  # fmt: skip
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True, text=True, check=False)
     assert '"schema"' in done.stdout

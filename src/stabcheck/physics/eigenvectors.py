@@ -83,10 +83,10 @@ def _add(x, y):
 
 
 def _cofactors_of_row3(a: list, lam_re: np.ndarray, lam_im: np.ndarray) -> list:
-    """(C_30, C_31, C_32, C_33) of B = A - lambda I as (re, im) pairs of (M,) arrays: column 3 of adj(B).
+    """(C_30, C_31, C_32, C_33) of B = A - lambda I as (re, im) pairs of (N,) arrays: column 3 of adj(B).
 
-    ``a``: entries A_rc [1/s] as a[r][c], (M,) arrays (each root with its matrix's entries); lam_re,
-    lam_im (M,) [1/s]. C_3k = (-1)^(3+k) det(B[0:3, columns other than k]), the 3 x 3 determinant by
+    ``a``: entries A_rc [1/s] as a[r][c], (N,) arrays (one per matrix of the stack); lam_re, lam_im (N,)
+    [1/s], one root of each matrix. C_3k = (-1)^(3+k) det(B[0:3, columns other than k]), the 3 x 3 determinant by
     expansion along its last row (row 2 of B) with the 2 x 2 minors of rows 0 and 1:
     det = B_2,c0 m(c1, c2) - B_2,c1 m(c0, c2) + B_2,c2 m(c0, c1), m(p, q) = B_0p B_1q - B_0q B_1p."""
     diagonal = [(a[r][r] - lam_re, -lam_im) for r in range(3)]

@@ -11,7 +11,6 @@ Expected values are independent of the code under test:
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import math
 import os
@@ -23,7 +22,7 @@ import numpy as np
 import pytest
 
 import stabcheck
-from stabcheck import engine
+from stabcheck import engine, records
 from stabcheck.config import default_config, load_config
 from stabcheck.io.aircraft_file import load_file
 from stabcheck.physics.motion_stack import python_quotient
@@ -117,7 +116,7 @@ def _perturbed_conditions(count: int, seed: int) -> list:
         lat = {k: v * scale[k] for k, v in base.lateral.items()}
         if i % 7 == 3:
             lat = None  # a motion absent from some rows
-        out.append(dataclasses.replace(base, name=f"{base.name} #{i}", longitudinal=lon, lateral=lat,
+        out.append(records.replace(base, name=f"{base.name} #{i}", longitudinal=lon, lateral=lat,
                                        alpha0=base.alpha0 * rng.uniform(0.5, 1.5)))  # fmt: skip
     return out
 
@@ -184,10 +183,10 @@ def test_a_singular_condition_affects_only_its_own_row():
     conditions = _perturbed_conditions(60, seed=5)
     base = conditions[17]
     lon = dict(base.longitudinal, Zwdot=base.mass.m, Xwdot=0.0)  # m - Zwdot = 0: the mass matrix is singular
-    conditions[17] = dataclasses.replace(base, longitudinal=lon)
-    conditions[40] = dataclasses.replace(conditions[40], rho=1e-320)  # t* = m / (rho V S) overflows to inf
+    conditions[17] = records.replace(base, longitudinal=lon)
+    conditions[40] = records.replace(conditions[40], rho=1e-320)  # t* = m / (rho V S) overflows to inf
     nv_zero = dict(conditions[42].lateral, Nv=0.0)  # the 747 row, stability axes
-    conditions[42] = dataclasses.replace(conditions[42], lateral=nv_zero)  # eq. 12 is undefined: nv = 0
+    conditions[42] = records.replace(conditions[42], lateral=nv_zero)  # eq. 12 is undefined: nv = 0
     config, grading = CONFIGS["notes"]
     stacked = engine.check_conditions(conditions, config, grading, chunk=16)
     with pytest.raises(np.linalg.LinAlgError) as singular:

@@ -23,12 +23,12 @@ import copy
 import functools
 import os
 import re
-from dataclasses import dataclass, field
 from pathlib import Path
 
 from stabcheck.io.problems import Checker, Problem, describe, suggest
 from stabcheck.io.safe_files import UnsafeFileError, read_regular_file
 from stabcheck.io.yaml12 import Document, YamlError, load
+from stabcheck.records import field, record
 from stabcheck.vocabulary import DEFAULT_PROFILE, LEVELS
 
 CONFIG_KEYS = ("profile", "required-level", "rules", "exclude")
@@ -71,7 +71,7 @@ class ConfigError(Exception):
         super().__init__("\n".join(p.format(filename) for p in problems))
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Config:
     """The rules to run, in order, each with its complete options; ``path`` of the user file or None."""
 

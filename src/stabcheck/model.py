@@ -7,14 +7,15 @@ radians; nothing downstream reads YAML.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
+
+from stabcheck.records import field, record
 
 if TYPE_CHECKING:
     from stabcheck.io.envelope_source import EnvelopeSource
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Mass:
     """m [kg or slug]; A, B, C = Ixx, Iyy, Izz and E = Ixz [kg m^2 or slug ft^2], file axes."""
 
@@ -25,7 +26,7 @@ class Mass:
     E: float = 0.0
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Reference:
     """Wing area S [m^2 or ft^2], mean chord c and span b [m or ft]."""
 
@@ -34,7 +35,7 @@ class Reference:
     b: float | None
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class InputWarning:
     """A warning about a value in the file: the message (naming key, value and likely cause), the key path as
     written (``('conditions', 0, 'coefficients', 'Cmq')``) and its 1-based line and column (None when unknown).
@@ -51,7 +52,7 @@ class InputWarning:
         return self.message
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class FlightCondition:
     """One trimmed flight condition.
 
@@ -91,7 +92,7 @@ class FlightCondition:
     avl: dict | None = None
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Aircraft:
     """A checked file: its name, units, flight conditions and MIL-F-8785C Class (vocabulary.CLASSES)."""
 

@@ -8,8 +8,8 @@ the same axes and units as its input.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 
+from stabcheck.records import record
 from stabcheck.vocabulary import (
     BLOCK_KEYS,
     COEFFICIENTS,
@@ -125,7 +125,7 @@ def coefficients_lateral(co: dict, rho, V, S, b) -> dict:
     }
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Inputs:
     """What a derivative form may need to become dimensional, in the file's units.
 
@@ -163,7 +163,7 @@ def _from_coefficients(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[d
             None if lat is None else coefficients_lateral(lat, x.rho, x.V, x.S, x.b))
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Form:
     """A derivative block of the file: its keys (vocabulary.BLOCK_KEYS) and its conversion.
 

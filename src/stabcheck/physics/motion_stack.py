@@ -14,7 +14,6 @@ as any row of a larger stack. References: SPEC sections 1.1-1.6; the modules nam
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -23,13 +22,14 @@ from stabcheck.physics import asymptotic, axes, equations, identify, mode_codes,
 from stabcheck.physics import rows as by_columns
 from stabcheck.physics.characteristics import characteristics_modes
 from stabcheck.physics.eigenvectors import eig_stack
+from stabcheck.records import field_names, record
 from stabcheck.vocabulary import DUTCH_ROLL, MOTIONS, PHUGOID, ROLL_SPIRAL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
 
 if TYPE_CHECKING:
     from stabcheck.physics.stack import ConditionStack
 
 
-@dataclass
+@record
 class MotionStack:
     """One motion of a StackAnalysis: roots (N, 4) [1/s], eigenvectors (N, 4, 4) (columns; ``vectors`` in the
     file's axes, ``stability_vectors`` with u, w or p, r rotated to stability axes; None when not kept), the
@@ -251,7 +251,7 @@ def _scatter_tree(x, rows, n):
 
 def _scatter_motion(m: MotionStack, rows: np.ndarray, n: int) -> MotionStack:
     a = m.assignment
-    fields = {k: _scatter_tree(getattr(a, k), rows, n) for k in a.__dataclass_fields__
+    fields = {k: _scatter_tree(getattr(a, k), rows, n) for k in field_names(a)
               if k not in ("motion", "pattern_codes")}  # fmt: skip
     fields["pattern_codes"] = a.pattern_codes
     fields["unidentified"][np.setdiff1d(np.arange(n), rows)] = True

@@ -18,10 +18,10 @@ modes stable", "spiral unstable" (lecture notes section 1.6, Fig. 5). The comput
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
+from stabcheck.records import record
 from stabcheck.vocabulary import DUTCH_ROLL, LABEL, ROLL_SPIRAL, SPIRAL
 
 DUTCH_UNSTABLE = "Dutch roll unstable"
@@ -30,7 +30,7 @@ SPIRAL_UNSTABLE = "spiral unstable"
 BOTH_UNSTABLE = "Dutch roll and spiral unstable"
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class LateralGrid:
     """The exact lateral roots' summary on a grid: x (nx,), y (ny,), and (ny, nx) arrays [1/s]."""
 
@@ -212,18 +212,18 @@ def draw_lateral_map(ax, grids: list, point: tuple, x_label: str, y_label: str, 
     for i, (altitude, grid) in enumerate(grids):
         style = styles[i % len(styles)]
         suffix = "" if altitude is None else f", altitude {altitude:g}"
-        for record in boundaries(grid, altitude, spiral_limit):
-            xy = np.asarray(record["points"])
-            colour = colours.get((record["mode"], record["kind"]), "tab:purple")
-            name = f"{LABEL[record['mode']]} neutral"
-            if record["kind"] != "neutral":
+        for boundary in boundaries(grid, altitude, spiral_limit):
+            xy = np.asarray(boundary["points"])
+            colour = colours.get((boundary["mode"], boundary["kind"]), "tab:purple")
+            name = f"{LABEL[boundary['mode']]} neutral"
+            if boundary["kind"] != "neutral":
                 name = f"spiral doubles in {spiral_limit:g} s"
             legend = f"{name}{suffix}"
             first = legend not in labels
             labels[legend] = True
             ax.plot(xy[:, 0], sign * xy[:, 1], color=colour, linestyle=style, linewidth=1.4,
                     label=legend if first else None)  # fmt: skip
-            drawn.append(record)
+            drawn.append(boundary)
     # Region labels at the grid cell deepest inside each region of the first grid.
     _, grid0 = grids[0]
     x_grid, y_grid = np.meshgrid(grid0.x, grid0.y)

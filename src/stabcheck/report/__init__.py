@@ -12,9 +12,10 @@ from __future__ import annotations
 import errno
 import importlib
 import os
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+from stabcheck.records import record
 
 FORMATS = {
     "table": "stabcheck.report.table",
@@ -26,7 +27,7 @@ FORMATS = {
 }
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class RenderOptions:
     """How a report is written: the profile named in it, the table's optional parts, and where the table goes.
 

@@ -1,14 +1,15 @@
-"""`stabcheck check` (the default subcommand): files in, report out, exit code; a thin layer over stabcheck.api."""
+"""`stabcheck check` (the default subcommand) as click parses it; the work is cli.run.run_check.
+
+The plain form of the command (files and the options cli.plain knows) is parsed without click by cli.plain;
+tests/test_cli_plain.py holds the two parsers to the same result.
+"""
 
 from __future__ import annotations
 
-import os
-import sys
-
 import click
 
-from stabcheck.cli.group import CHECK_EXAMPLES, EXIT_USAGE, _broken_pipe, guarded, main_group
-from stabcheck.text_safety import printable
+from stabcheck.cli.group import CHECK_EXAMPLES, main_group
+from stabcheck.cli.run import guarded, run_check
 from stabcheck.vocabulary import CATEGORIES, CLASSES, FORMATS, PROFILES
 
 
@@ -59,97 +60,6 @@ def check_command(paths, output_format, output, profile, aircraft_class, categor
     Each FILE is a stabcheck aircraft file; a directory is searched for
     *.yaml and *.yml files; - reads one file from standard input.
     """
-    guarded(debug, lambda: _check(paths, output_format, output, profile, aircraft_class, category, required_level,
-                                  config_file, exclude, nondimensional, shapes, worst_case, min_probability,
-                                  jobs))  # fmt: skip
-
-
-def _check(paths, output_format, output, profile, aircraft_class, category, required_level, config_file, exclude,
-           nondimensional, shapes, worst_case=False, min_probability=0.95, jobs=1) -> int:
-    from stabcheck.api import check
-    from stabcheck.config import ConfigError, load_config
-    from stabcheck.report import RenderOptions, write_atomic, write_report
-    from stabcheck.report.progress import ProgressBar
-
-    try:
-        config = load_config(paths, config_file, profile, required_level)
-    except ConfigError as exc:  # validated once, before any aircraft is analysed
-        click.echo(f"stabcheck: configuration error:\n{exc}", err=True)
-        return EXIT_USAGE
-    warn_unused_options(config, aircraft_class=aircraft_class, category=category, required_level=required_level)
-    report = check(paths, config=config, aircraft_class=aircraft_class, category=category, exclude=exclude,
-                   worst_case=worst_case, min_probability=min_probability, progress=ProgressBar(sys.stderr),
-                   jobs=jobs)
-    for path, reason in report.skipped:
-        click.echo(f"skipped: {printable(path)}: {reason}", err=True)
-    for result in report.files:
-        if result.error is not None:
-            click.echo(str(result.error), err=True)
-        if result.crash is not None:
-            click.echo(f"{printable(result.path)}: {result.crash}", err=True)
-    if report.evaluated == 0 and all(r.error is None and r.crash is None for r in report.files):
-        click.echo("stabcheck: nothing was checked: no rule was evaluated (every rule disabled, or no derivatives "
-                   "for the motions the rules judge); that is not a pass", err=True)  # fmt: skip
-    if output is not None:
-        clash = same_file(output, [r.path for r in report.files])
-        if clash:
-            click.echo(f"stabcheck: not writing the report to {output}: it is one of the files being checked", err=True)
-            return EXIT_USAGE
-    console = None
-    if output is None and output_format == "table":
-        from rich.console import Console
-
-        console = Console(markup=False, highlight=False, soft_wrap=False)
-        console.on_broken_pipe = _broken_pipe  # type: ignore[method-assign]  # rich's own handler exits 1
-    options = RenderOptions(config.profile, nondimensional, shapes, width=_stdout_width(), console=console,
-                            excluded=len(report.excluded))  # fmt: skip
-    if output is None:
-        write_report(output_format, report.files, options, lambda piece: click.echo(piece, nl=False))
-        return report.exit_code
-    try:
-        write_atomic(output, lambda sink: write_report(output_format, report.files, options, sink))
-    except OSError as exc:
-        click.echo(f"stabcheck: cannot write the report to {output}: {exc.strerror or exc}", err=True)
-        return EXIT_USAGE
-    return report.exit_code
-
-
-def warn_unused_options(config, **given) -> None:
-    """--class, --category and --required-level with a profile whose rules do not use them: a warning."""
-    from stabcheck.rules import REGISTRY
-
-    rules = [REGISTRY[r] for r in config.rules]
-    used = {"aircraft_class": any("class" in r.needs for r in rules),
-            "category": any("category" in r.needs for r in rules),
-            "required_level": any(r.graded for r in rules)}  # fmt: skip
-    for name, value in given.items():
-        if value is not None and not used[name]:
-            option = "--class" if name == "aircraft_class" else "--" + name.replace("_", "-")
-            click.echo(f"warning: {option} is not used by profile {config.profile}", err=True)
-
-
-def same_file(output: str, paths) -> bool:
-    """Whether ``output`` is (the same inode as) one of the checked files."""
-    try:
-        target = os.stat(output)
-    except OSError:
-        return False
-    for path in paths:
-        try:
-            info = os.stat(path)
-        except OSError:
-            continue
-        if (info.st_dev, info.st_ino) == (target.st_dev, target.st_ino):
-            return True
-    return False
-
-
-def _stdout_width() -> int:
-    """The table width for --output: stdout's terminal width, 80 when stdout is not a terminal."""
-    if not sys.stdout.isatty():
-        return 80
-    import shutil  # (and the archive modules it imports) only for a terminal
-
-    return shutil.get_terminal_size((80, 24)).columns
-
-
+    guarded(debug, lambda: run_check(paths, output_format, output, profile, aircraft_class, category, required_level,
+                                     config_file, exclude, nondimensional, shapes, worst_case, min_probability,
+                                     jobs))  # fmt: skip

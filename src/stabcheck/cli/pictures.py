@@ -6,7 +6,8 @@ import sys
 
 import click
 
-from stabcheck.cli.group import EXIT_USAGE, guarded, main_group
+from stabcheck.cli.group import main_group
+from stabcheck.cli.run import EXIT_USAGE, guarded
 from stabcheck.vocabulary import CATEGORIES, CLASSES, MAP_FORMATS, PICTURE_KINDS, PROFILES
 
 PICTURE_EXIT = """\b

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import click
 
-from stabcheck.cli.check import same_file, warn_unused_options
-from stabcheck.cli.group import EXIT_USAGE, guarded, main_group
+from stabcheck.cli.group import main_group
+from stabcheck.cli.run import EXIT_USAGE, guarded, same_file, warn_unused_options
 from stabcheck.vocabulary import CATEGORIES, CLASSES, PROFILES
 
 EXPORT_EXAMPLES = """\b

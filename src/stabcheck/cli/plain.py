@@ -12,7 +12,6 @@ same keywords on generated argument lists.
 from __future__ import annotations
 
 import os
-import re
 import sys
 
 from stabcheck.cli.run import EXIT_INTERRUPTED, EXIT_PIPE, echo, guarded, quiet_pipe, run_check
@@ -25,8 +24,10 @@ SUBCOMMANDS = ("check", "diff", "export", "map", "plot")
 FLAGS = {"--worst-case": "worst_case", "--nondimensional": "nondimensional", "--shapes": "shapes",
          "--debug": "debug"}  # fmt: skip
 
-_DIGITS = re.compile(r"[0-9]{1,6}")
-_UNIT_DECIMAL = re.compile(r"(?:0|1)?(?:\.[0-9]{1,17})?")
+
+def _digits(text: str) -> bool:
+    """ASCII digits only (click's int() would also take "+2", " 2" or other scripts' digits: left to it)."""
+    return text.isascii() and text.isdigit() and len(text) <= 6
 
 
 def _choice(choices):
@@ -35,7 +36,7 @@ def _choice(choices):
 
 def _integer(low: int, high: int | None):
     def convert(text: str):
-        if not _DIGITS.fullmatch(text):
+        if not _digits(text):
             return None
         value = int(text)
         return value if value >= low and (high is None or value <= high) else None
@@ -44,7 +45,9 @@ def _integer(low: int, high: int | None):
 
 
 def _probability(text: str):
-    if not text or text == "." or not _UNIT_DECIMAL.fullmatch(text):
+    """0, 1, 0.95, .95 or 1.0 (digits only: "nan", "1e-1" or " 0.9" are left to click's float())."""
+    whole, point, fraction = text.partition(".")
+    if whole not in ("", "0", "1") or not (whole or point) or (point and not _digits(fraction)):
         return None
     value = float(text)
     return value if 0.0 <= value <= 1.0 else None

@@ -1,5 +1,6 @@
 """Configuration: shipped defaults, discovery, validation before any computation, overrides."""
 
+import json
 import shutil
 from pathlib import Path
 
@@ -48,14 +49,29 @@ def _typed(value):
     return (type(value).__name__, value)
 
 
-def test_shipped_defaults_read_by_libyaml_equal_the_yaml_1_2_reading():
-    """config._defaults reads the package's profiles.yaml with libyaml's loader (YAML 1.1); it must give what
-    the project's YAML 1.2 loader gives, value and type, or a limit could change silently."""
+def profiles_json_text() -> str:
+    """data/profiles.json as it must be: the YAML 1.2 reading of data/profiles.yaml, as JSON."""
     from stabcheck.io.yaml12 import load
 
-    fast = config._defaults().data
-    assert _typed(fast) == _typed(load(config._profiles_text()).data)
-    assert fast["rules"]["short-period-period"]["limit"] == 1.25 and fast["profiles"]["notes"]
+    return json.dumps(load(config._profiles_text()).data, indent=1, ensure_ascii=False) + "\n"
+
+
+def write_profiles_json() -> None:
+    """After editing data/profiles.yaml: PYTHONPATH=src python -c
+    'from tests.test_config import write_profiles_json; write_profiles_json()'"""
+    (config.DATA / "profiles.json").write_text(profiles_json_text(), "utf-8")
+
+
+def test_shipped_defaults_are_the_yaml_1_2_reading_of_profiles_yaml():
+    """config._defaults reads data/profiles.json; it must hold what the project's YAML 1.2 loader reads from
+    data/profiles.yaml, value and type, or a limit could change silently. On failure, write it again with
+    tests.test_config.write_profiles_json (its docstring)."""
+    from stabcheck.io.yaml12 import load
+
+    shipped = config._defaults().data
+    assert _typed(shipped) == _typed(load(config._profiles_text()).data), write_profiles_json.__doc__
+    assert (config.DATA / "profiles.json").read_text("utf-8") == profiles_json_text(), write_profiles_json.__doc__
+    assert shipped["rules"]["short-period-period"]["limit"] == 1.25 and shipped["profiles"]["notes"]
 
 
 def test_yaml_config_found_upwards_overrides_a_limit(project, run_cli):

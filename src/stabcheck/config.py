@@ -82,23 +82,23 @@ class Config:
     exclude: tuple = ()
 
 
+DATA = Path(__file__).parent / "data"  # the package's own files, read without importlib.resources (start-up)
+
+
 def _profiles_text() -> str:
-    # The package's own file, read without importlib.resources (whose import alone costs start-up time).
-    return (Path(__file__).parent / "data" / "profiles.yaml").read_text("utf-8")
+    """data/profiles.yaml, the shipped defaults as they are written and reviewed (sources in its comments)."""
+    return (DATA / "profiles.yaml").read_text("utf-8")
 
 
 @functools.lru_cache(maxsize=1)
 def _defaults() -> Document:
-    """The shipped profiles.yaml. Read by libyaml's own loader where PyYAML has it (a few milliseconds of every
-    run less than the marked YAML 1.2 loader; no marks are needed for the package's own file, and
-    tests/test_config.py checks the two loaders give the same values, types included)."""
-    text = _profiles_text()
-    try:
-        import yaml
+    """The shipped defaults, read from data/profiles.json: profiles.yaml's values as JSON, which loads in a
+    tenth of a millisecond against about 3 ms for the YAML (every run reads it). tests/test_config.py
+    checks the JSON equals the YAML 1.2 reading of profiles.yaml, value and type, and says how to write it
+    again after profiles.yaml changes."""
+    import json
 
-        return Document(yaml.load(text, Loader=yaml.CSafeLoader), {})
-    except AttributeError:  # PyYAML built without libyaml
-        return load(text)
+    return Document(json.loads((DATA / "profiles.json").read_text("utf-8")), {})
 
 
 def defaults() -> dict:

@@ -125,9 +125,13 @@ def test_the_plain_path_and_clicks_print_the_same_bytes(args):
     assert plain.stdout or plain.stderr
 
 
-def test_a_stdout_that_cannot_encode_the_report_gets_utf8_on_both_paths():
-    args = ["--format", "json", B747]
+@pytest.mark.parametrize(("args", "text"), [
+    (["--format", "json", B747], "Re λ"),  # the messages' lambda
+    ([B747], "Boeing 747-100 — "),  # the table's title
+])  # fmt: skip
+def test_a_stdout_that_cannot_encode_the_report_gets_utf8_on_both_paths(args, text):
     plain, through_click = _run(args, PYTHONIOENCODING="ascii"), _run(["check", *args], PYTHONIOENCODING="ascii")
-    assert plain.returncode == through_click.returncode == 0
+    assert plain.returncode == through_click.returncode == 0, plain.stderr
     assert plain.stdout == through_click.stdout
-    assert "Re λ".encode() in plain.stdout  # the messages' lambda, as UTF-8
+    assert text.encode() in plain.stdout
+    assert plain.stdout == _run(args, PYTHONIOENCODING="utf-8").stdout  # the same bytes a UTF-8 stdout gets

@@ -99,7 +99,7 @@ def run_check(paths, output_format, output, profile, aircraft_class, category, r
             echo(f"stabcheck: not writing the report to {output}: it is one of the files being checked", err=True)
             return EXIT_USAGE
     console = None
-    if output is None and output_format == "table":
+    if output is None and output_format == "table" and _writes_utf8(sys.stdout):
         from rich.console import Console
 
         console = Console(markup=False, highlight=False, soft_wrap=False)
@@ -145,6 +145,18 @@ def same_file(output: str, paths) -> bool:
         if (info.st_dev, info.st_ino) == (target.st_dev, target.st_ino):
             return True
     return False
+
+
+def _writes_utf8(stream) -> bool:
+    """Whether ``stream`` encodes UTF-8. The table goes straight to a console only then; to a stream that cannot
+    hold its dashes and Greek letters (``PYTHONIOENCODING=ascii``) it is rendered as text and given to ``echo``,
+    which writes its UTF-8 as it does for every other report."""
+    import codecs
+
+    try:
+        return codecs.lookup(getattr(stream, "encoding", None) or "ascii").name == "utf-8"
+    except LookupError:
+        return False
 
 
 def _stdout_width() -> int:

@@ -53,7 +53,12 @@ def printable(text) -> str:
 
 def no_surrogates(text) -> str:
     """``text`` with lone surrogates escaped (valid UTF-8 once encoded); other characters kept."""
-    return _pattern(_SURROGATE).sub(_escape, str(text))
+    text = str(text)
+    try:
+        text.encode("utf-8")  # no lone surrogate: as it is (the pattern is compiled only for one that has)
+    except UnicodeEncodeError:
+        return _pattern(_SURROGATE).sub(_escape, text)
+    return text
 
 
 def xml_text(text) -> str:

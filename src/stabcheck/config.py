@@ -19,6 +19,7 @@ Keys (the same in YAML and in TOML)::
 
 from __future__ import annotations
 
+import copy
 import functools
 import os
 import re
@@ -90,27 +91,19 @@ def _profiles_text() -> str:
 
 
 @functools.lru_cache(maxsize=1)
-def _defaults_text() -> str:
-    """The shipped defaults as data/profiles.json holds them: profiles.yaml's values as JSON, which loads in a
+def _defaults() -> Document:
+    """The shipped defaults, read from data/profiles.json: profiles.yaml's values as JSON, which loads in a
     tenth of a millisecond against about 3 ms for the YAML (every run reads it). tests/test_config.py
     checks the JSON equals the YAML 1.2 reading of profiles.yaml, value and type, and says how to write it
     again after profiles.yaml changes."""
-    return (DATA / "profiles.json").read_text("utf-8")
-
-
-@functools.lru_cache(maxsize=1)
-def _defaults() -> Document:
-    """The shipped defaults (``_defaults_text``) as a Document, shared: ``defaults()`` gives a copy."""
     import json
 
-    return Document(json.loads(_defaults_text()), {})
+    return Document(json.loads((DATA / "profiles.json").read_text("utf-8")), {})
 
 
 def defaults() -> dict:
     """A copy of the shipped defaults: ``{"rules": {id: options}, "profiles": {name: [ids]}}``."""
-    import json
-
-    return json.loads(_defaults_text())  # a fresh copy (a few times faster than copy.deepcopy)
+    return copy.deepcopy(_defaults().data)
 
 
 def profile_names() -> tuple:

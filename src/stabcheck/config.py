@@ -1,10 +1,10 @@
 """Which rules run and with what limits: package defaults merged with the user's configuration.
 
-The defaults are data (``stabcheck/data/profiles.yaml``). A user configuration is
-``--config FILE``, or else the first ``stabcheck.yaml`` or ``pyproject.toml`` with a
-``[tool.stabcheck]`` table found from the checked files' folder upwards. It is
-validated once, before any aircraft is analysed: unknown keys, rule ids and options
-are errors, and every value must have the shape of its default.
+The defaults are data (``stabcheck/data/profiles.yaml``, read from its JSON copy ``profiles.json``). A
+user configuration is ``--config FILE``, or else the first ``stabcheck.yaml`` or ``pyproject.toml`` with
+a ``[tool.stabcheck]`` table found from the checked files' folder upwards. It is validated once, before
+any aircraft is analysed: unknown keys, rule ids and options are errors, and every value must have the
+shape of its default.
 
 Keys (the same in YAML and in TOML)::
 

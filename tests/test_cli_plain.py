@@ -109,20 +109,21 @@ def _run(args, **env):
                           capture_output=True, check=False)  # fmt: skip
 
 
-@pytest.mark.parametrize("args", [
-    ["--format", "json", B747],
-    [str(DATA / "failing-spiral.yaml"), "--nondimensional", "--shapes"],
-    ["--format", "junit", str(REFERENCE)],
-    ["--profile", "mil-f-8785c", "--class", "I", "--category", "B", "--format", "github", str(DATA)],
-    ["--format", "csv", "--exclude", "*envelope*", "aircraft"],
-    [str(DATA / "no-such-file.yaml"), B747],
+@pytest.mark.parametrize(("args", "code"), [
+    (["--format", "json", B747], 0),
+    ([str(DATA / "failing-spiral.yaml"), "--nondimensional", "--shapes"], 1),
+    (["--format", "junit", str(REFERENCE)], 0),
+    (["--profile", "mil-f-8785c", "--class", "I", "--category", "B", "--format", "github", str(DATA)], 1),
+    (["--format", "csv", "--exclude", "*envelope*", "aircraft"], 1),  # the failing examples fail
+    ([str(DATA / "no-such-file.yaml"), B747], 2),
 ])  # fmt: skip
-def test_the_plain_path_and_clicks_print_the_same_bytes(args):
+def test_the_plain_path_and_clicks_print_the_same_bytes(args, code):
     assert parse(args) is not None
     plain, through_click = _run(args), _run(["check", *args])
     assert (plain.returncode, plain.stdout, plain.stderr) == (
         through_click.returncode, through_click.stdout, through_click.stderr)
-    assert plain.stdout or plain.stderr
+    assert plain.returncode == code
+    assert plain.stdout.strip()  # a report, on every path (the missing file is named on stderr beside it)
 
 
 @pytest.mark.parametrize(("args", "text"), [

@@ -52,6 +52,7 @@ else:
             return "<factory>"
 
     _HAS_FACTORY = _HasFactory()
+    _MISSING = object()  # no default written in the class body, no __hash__ of its own
     _UNSUPPORTED = ("ClassVar", "InitVar", "KW_ONLY")
 
     def field(*, default_factory):
@@ -84,11 +85,11 @@ else:
             kind = str(annotations[name])
             if any(word in kind for word in _UNSUPPORTED):
                 raise TypeError(f"record {cls.__qualname__}.{name}: {kind} is not supported")
-            value = cls.__dict__.get(name, _HAS_FACTORY)
+            value = cls.__dict__.get(name, _MISSING)
             if isinstance(value, _Factory):
                 factories[name] = value.factory
                 delattr(cls, name)
-            elif value is not _HAS_FACTORY:
+            elif value is not _MISSING:
                 if type(value).__hash__ is None:
                     raise ValueError(f"mutable default {type(value)} for field {name} is not allowed: "
                                      "use default_factory")  # fmt: skip
@@ -96,14 +97,12 @@ else:
             elif defaults or factories:
                 raise TypeError(f"record {cls.__qualname__}: non-default argument {name!r} follows default argument")
         cls.__record_fields__ = names
-        key = attrgetter(*names) if len(names) > 1 else (lambda o: (getattr(o, names[0]),)) if names else (
-            lambda o: ())  # fmt: skip
-        cls.__record_key__ = staticmethod(key)
+        cls.__record_key__ = staticmethod(_key_of(names))
         _set_new(cls, "__init__", _make_init(cls, names, defaults, factories, frozen))
         _set_new(cls, "__repr__", _repr)
         _set_new(cls, "__eq__", _eq)
-        class_hash = cls.__dict__.get("__hash__", _HAS_FACTORY)
-        explicit_hash = not (class_hash is _HAS_FACTORY or (class_hash is None and "__eq__" in cls.__dict__))
+        class_hash = cls.__dict__.get("__hash__", _MISSING)
+        explicit_hash = not (class_hash is _MISSING or (class_hash is None and "__eq__" in cls.__dict__))
         if not explicit_hash:
             cls.__hash__ = _hash if frozen else None
         if frozen:
@@ -113,6 +112,12 @@ else:
             cls.__setattr__ = _frozen_setattr
             cls.__delattr__ = _frozen_delattr
         return cls
+
+    def _key_of(names):
+        """record -> the tuple of its fields (what equality and the hash compare, as in dataclasses)."""
+        if len(names) > 1:
+            return attrgetter(*names)
+        return lambda record: tuple(getattr(record, name) for name in names)
 
     def _set_new(cls, name: str, value) -> None:
         if name not in cls.__dict__:

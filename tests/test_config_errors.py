@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import itertools
+from pathlib import Path
+
 import pytest
 
 from stabcheck.config import ConfigError, load_config
@@ -26,11 +29,84 @@ def test_configuration_problems_name_the_file_and_line(tmp_path, name, text, mes
     assert str(info.value).startswith(str(tmp_path / message)), str(info.value)
 
 
-def test_a_broken_tool_table_found_by_search_is_reported_not_skipped(tmp_path):
-    (tmp_path / "pyproject.toml").write_text("tool = 5\n")
+@pytest.mark.parametrize("text, message", [
+    # names stabcheck, so it may hold the table: read, and the broken [tool] reported
+    ('name = "stabcheck-demo"\ntool = 5\n', "pyproject.toml:2:1: tool: expected [tool] to be a table, found 5"),
+    # a quoted key spelling stabcheck by an escape is stabcheck's table too
+    ('name = "demo"\n[tool."stab\\u0063heck"]\nprofile = 5\n',
+     "pyproject.toml:3:1: tool.stabcheck.profile: expected one of notes, mil-f-8785c, found 5"),
+])  # fmt: skip
+def test_a_broken_tool_table_found_by_search_is_reported_not_skipped(tmp_path, text, message):
+    (tmp_path / "pyproject.toml").write_text(text)
     (tmp_path / "a.yaml").write_text("stabcheck: 1\n")
-    with pytest.raises(ConfigError, match="expected \\[tool\\] to be a table"):
+    with pytest.raises(ConfigError) as info:
         load_config([str(tmp_path / "a.yaml")])
+    assert str(info.value) == str(tmp_path / message)
+
+
+def test_a_pyproject_that_cannot_hold_the_table_is_passed_over_unparsed(tmp_path, monkeypatch):
+    """Broken or not, it cannot hold [tool.stabcheck]: the search goes on to the folder above, TOML unparsed."""
+    import stabcheck.config as config
+
+    (tmp_path / "stabcheck.yaml").write_text("required-level: 2\n")
+    inner = tmp_path / "project"
+    inner.mkdir()
+    (inner / "a.yaml").write_text("x: 1\n")
+
+    def no_toml():
+        raise AssertionError("the TOML parser was asked for")
+
+    monkeypatch.setattr(config, "_tomllib", no_toml)
+    for text in ("tool = 5\n[broken\n", '[project]\nname = "stabcheck"\n[tool.ruff]\nline-length = 1\n[broken\n'):
+        (inner / "pyproject.toml").write_text(text)
+        assert load_config([str(inner / "a.yaml")]).required_level == 2, text
+    (inner / "pyproject.toml").write_text("tool = 5\n[broken\n# stabcheck\n")  # may hold it: read
+    with pytest.raises(AssertionError, match="TOML parser"):
+        load_config([str(inner / "a.yaml")])
+
+
+def _spellings_of_the_table():
+    """TOML texts holding [tool.stabcheck], in every way the grammar allows short of escapes (tested below)."""
+    quotes, spaces = ("", '"', "'"), ("", " ", "\t")
+    for q1, q2, space in itertools.product(quotes, quotes, spaces):
+        tool, stabcheck, dot = f"{q1}tool{q1}", f"{q2}stabcheck{q2}", f"{space}.{space}"
+        yield f"[{space}{tool}{dot}{stabcheck}{space}]\nprofile = 'notes'\n"
+        yield f"[{tool}{dot}{stabcheck}{dot}rules]\nx = 1\n"
+        yield f"[[{tool}{dot}{stabcheck}]]\n"  # an array of tables: read, and reported
+        yield f"{tool}{dot}{stabcheck}{dot}profile = 'notes'\n"
+        yield f"a = 1\n{space}{tool}{space}={space}{{{stabcheck} = {{}}}}\n"
+        yield f"[x]\ny = 2\n{space}[{space}{tool}{space}]\n{stabcheck} = {{profile = 'notes'}}\n"
+        yield f"[{tool}]\nruff = 1\n{stabcheck}{dot}profile = 'notes'\n"
+        yield f"[{tool}.other]\n[{tool}]\n{stabcheck}.x = 1\n"
+    yield '[tool."stab\\u0063heck"]\n'
+    yield '["\\u0074ool".stabcheck]\n'
+    yield "[tool.\"stab\\U00000063heck\"]\n"
+
+
+def test_every_spelling_of_the_table_is_read():
+    from stabcheck.config import _tomllib, may_hold_tool_table
+
+    texts = list(_spellings_of_the_table())
+    assert len(texts) > 200
+    for text in texts:
+        tool = _tomllib().loads(text)["tool"]
+        assert "stabcheck" in tool, text  # the spelling is one (the list itself is right)
+        assert may_hold_tool_table(text), text
+
+
+@pytest.mark.parametrize("text", [
+    Path(__file__).parents[1].joinpath("pyproject.toml").read_text(),  # stabcheck's own: names it, no table
+    '[project]\nname = "stabcheck"\ndependencies = ["stabcheck>=0.2"]\n[project.scripts]\nstabcheck = "x:y"\n',
+    "[tool.ruff]\n# stabcheck's settings are in stabcheck.yaml\n[tools]\nstabcheck = 1\n",
+    "[x.tool]\nstabcheck = 1\n",
+    "tool = 5\n",  # broken, but cannot hold the table
+])  # fmt: skip
+def test_a_text_that_cannot_hold_the_table_is_not_read(text):
+    from stabcheck.config import _tomllib, may_hold_tool_table
+
+    tool = _tomllib().loads(text).get("tool", {})
+    assert not isinstance(tool, dict) or "stabcheck" not in tool  # (the case is right)
+    assert not may_hold_tool_table(text)
 
 
 def test_tomllib_or_tomli_is_used():

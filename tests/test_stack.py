@@ -234,12 +234,14 @@ def test_analysis_of_a_stack_keeps_rows_independent_of_the_stack_size():
 
 def test_json_run_imports_neither_rich_nor_scipy_nor_matplotlib():
     """Nor what only a mistake in a file needs (difflib's suggestions), nor click and dataclasses (the plain
-    command is parsed by cli.plain; the package's classes are records)."""
+    command is parsed by cli.plain; the package's classes are records), nor a TOML parser for the project's
+    own pyproject.toml above the file (it names stabcheck but cannot hold [tool.stabcheck])."""
     code = ("import runpy, sys\n"
             f"sys.argv = ['stabcheck', '--format', 'json', {B747!r}]\n"
             "try:\n    runpy.run_module('stabcheck', run_name='__main__')\nexcept SystemExit:\n    pass\n"
             "print(sorted({m.split('.')[0] for m in sys.modules}"
-            " & {'rich', 'scipy', 'matplotlib', 'pandas', 'difflib', 'click', 'dataclasses'}),"
+            " & {'rich', 'scipy', 'matplotlib', 'pandas', 'difflib', 'click', 'dataclasses',"
+            " 'tomllib', 'tomli'}),"
             " file=sys.stderr)\n")  # fmt: skip
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True, text=True, check=False)

@@ -136,16 +136,54 @@ def find_config(paths) -> Path | None:
 
 
 def _has_tool_table(path: Path) -> bool:
+    """Whether a pyproject.toml found by the search is stabcheck's configuration (or may be: then it is read).
+
+    A file whose text cannot spell [tool.stabcheck] (``may_hold_tool_table``) cannot hold it, broken or not,
+    and is passed over without parsing the TOML (the TOML parser's import is about 10 ms of a plain check).
+    Any other file is parsed, and a broken one is reported, not skipped: it may hold a table stabcheck would
+    otherwise miss.
+    """
     try:
-        tool = _read_toml(path).get("tool", {})
+        text = _read_config_text(path)
+    except ConfigError:
+        return True  # an unreadable pyproject.toml is reported, not skipped
+    if not may_hold_tool_table(text):
+        return False
+    try:
+        tool = _parse_toml(path, text).get("tool", {})
         return not isinstance(tool, dict) or "stabcheck" in tool  # a broken [tool] is reported, not skipped
     except ConfigError:
         return True  # a broken pyproject.toml is reported, not skipped
 
 
+# Where a TOML text can put a key stabcheck under the root key tool (TOML 1.0; spaces and tabs around dots;
+# either quote): "tool.stabcheck" dotted, in a header or a key; a [tool] or [[tool]] header, whose body may
+# hold it; tool assigned at the start of a line (an inline table, or a broken [tool] to report).
+_TOOL_TABLE_SPELLINGS = (
+    r"tool[\"']?[ \t]*\.[ \t]*[\"']?stabcheck"
+    r"|^[ \t]*\[{1,2}[ \t]*[\"']?tool[\"']?[ \t]*\]"
+    r"|^[ \t]*[\"']?tool[\"']?[ \t]*="
+)
+
+
+def may_hold_tool_table(text: str) -> bool:
+    """Whether a TOML text could hold [tool.stabcheck]: False only where no spelling of it can be in the text.
+
+    An over-estimate by design (a spelling inside a string or a comment counts). A quoted key can spell either
+    name with ``\\u``/``\\U`` escapes, so a text holding either is read. tests/test_config_errors.py holds it to
+    tomllib on every way of writing the table it lists.
+    """
+    if "\\u" in text or "\\U" in text:
+        return True
+    return "stabcheck" in text and re.search(_TOOL_TABLE_SPELLINGS, text, re.MULTILINE) is not None
+
+
 def _read_toml(path: Path) -> dict:
+    return _parse_toml(path, _read_config_text(path))
+
+
+def _parse_toml(path: Path, text: str) -> dict:
     tomllib = _tomllib()
-    text = _read_config_text(path)
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

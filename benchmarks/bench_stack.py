@@ -4,7 +4,7 @@ Run from the repository root:
 
     PYTHONPATH=src python benchmarks/bench_stack.py            # 10^5 for speed, 10^6 for memory and --jobs
     PYTHONPATH=src python benchmarks/bench_stack.py --quick    # 10^4 / 10^5, a minute
-    PYTHONPATH=src python benchmarks/bench_stack.py --speed    # 1. and 2. only, best of 5 (a shared machine)
+    PYTHONPATH=src python benchmarks/bench_stack.py --speed    # 1. and 2. only, 7 interleaved rounds
 
 Prints the machine (nproc, CPU model, numpy version, BLAS), then:
 1. the whole in-process pipeline (matrices -> roots and eigenvectors (physics.eigenvectors) -> naming -> asymptotic ->
@@ -21,6 +21,7 @@ from __future__ import annotations
 import os
 import platform
 import resource
+import statistics
 import subprocess
 import sys
 import time
@@ -61,15 +62,6 @@ def state_matrices(stack: ConditionStack):
     return np.linalg.solve(*lon), np.linalg.solve(*lat)
 
 
-def best_of(function, repeats: int = 3) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return min(times)
-
-
 def machine() -> str:
     model = platform.processor()
     try:
@@ -84,26 +76,48 @@ def machine() -> str:
             + (f", OPENBLAS_CORETYPE={blas}" if blas else ""))  # fmt: skip
 
 
+def interleaved(functions: dict, rounds: int) -> dict[str, list[float]]:
+    """Each function timed once a round, round after round, so a machine that slows down mid-run slows all alike."""
+    times: dict[str, list[float]] = {name: [] for name in functions}
+    for _ in range(rounds):
+        for name, function in functions.items():
+            start = time.perf_counter()
+            function()
+            times[name].append(time.perf_counter() - start)
+    return times
+
+
 def speed(n: int, repeats: int = 3) -> None:
+    """Rows 1 and 2: each figure is the median over rounds of that round's ratio to eigvals, timed beside it."""
     stack = perturbed_747(n)
     lon, lat = state_matrices(stack)
-    floor = best_of(lambda: (np.linalg.eigvals(lon), np.linalg.eigvals(lat)), repeats)
-    print(f"numpy.linalg.eigvals of the two {n}-matrix stacks: {floor:.3f} s ({floor / n * 1e6:.1f} µs/condition)")
-    vectors = best_of(lambda: (np.linalg.eig(lon), np.linalg.eig(lat)), repeats)
-    print(f"numpy.linalg.eig (LAPACK's eigenvectors, for comparison): {vectors / n * 1e6:.1f} µs/condition, "
-          f"{vectors / floor:.1f}x eigvals")  # fmt: skip
     pieces = [state[start:stop] for state in (lon, lat) for start, stop in chunks(n)]  # as the pipeline takes them
-    mine = best_of(lambda: [eigenvectors.eig_stack(piece) for piece in pieces], repeats)
+    configs = {profile: (default_config(profile), grading)
+               for profile, grading in (("notes", None), ("mil-f-8785c", Grading("III", "B")))}  # fmt: skip
+    functions = {
+        "eigvals": lambda: (np.linalg.eigvals(lon), np.linalg.eigvals(lat)),
+        "eig": lambda: (np.linalg.eig(lon), np.linalg.eig(lat)),
+        "vectors": lambda: [eigenvectors.eig_stack(piece) for piece in pieces],
+        **{profile: (lambda c=c, g=g: engine.evaluate_stack(stack, c, g)) for profile, (c, g) in configs.items()},
+    }
+    functions["eigvals"]()  # warm-up: first calls allocate
+    times = interleaved(functions, repeats)
+    floor = times["eigvals"]
+
+    def figure(name: str) -> str:
+        best = min(times[name])
+        ratio = statistics.median(t / f for t, f in zip(times[name], floor, strict=True))
+        return f"{best / n * 1e6:.1f} µs/condition (best of {repeats}), {ratio:.1f}x eigvals (median of rounds)"
+
+    print(f"numpy.linalg.eigvals of the two {n}-matrix stacks: {min(floor):.3f} s "
+          f"({min(floor) / n * 1e6:.1f} µs/condition, best of {repeats} rounds)")  # fmt: skip
+    print(f"numpy.linalg.eig (LAPACK's eigenvectors, for comparison): {figure('eig')}")
     fallback = [float(eigenvectors.eig_stack(state)[2].mean()) for state in (lon, lat)]
     print(f"eigvals and eigenvectors from the roots (physics.eigenvectors, the pipeline's, in chunks of {CHUNK}): "
-          f"{mine / n * 1e6:.1f} "
-          f"µs/condition, {mine / floor:.1f}x eigvals; LAPACK's eig on {fallback[0]:.2%} (longitudinal), "
+          f"{figure('vectors')}; LAPACK's eig on {fallback[0]:.2%} (longitudinal), "
           f"{fallback[1]:.2%} (lateral) of the rows")  # fmt: skip
-    for profile, grading in (("notes", None), ("mil-f-8785c", Grading("III", "B"))):
-        config = default_config(profile)
-        seconds = best_of(lambda: engine.evaluate_stack(stack, config, grading), max(repeats - 1, 2))  # noqa: B023
-        print(f"pipeline, profile {profile}: {seconds:.3f} s ({seconds / n * 1e6:.1f} µs/condition), "
-              f"{seconds / floor:.1f}x eigvals")  # fmt: skip
+    for profile in configs:
+        print(f"pipeline, profile {profile}: {figure(profile)}")
 
 
 def run_many(n: int, jobs: int) -> tuple[float, int]:
@@ -134,7 +148,7 @@ def main() -> None:
     quick = "--quick" in sys.argv
     print(machine())
     if "--speed" in sys.argv:
-        speed(100_000, repeats=5)
+        speed(100_000, repeats=7)
         return
     speed(10_000 if quick else 100_000)
     small, large = (10_000, 100_000) if quick else (10_000, 1_000_000)

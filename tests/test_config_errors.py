@@ -66,7 +66,7 @@ def test_a_pyproject_that_cannot_hold_the_table_is_passed_over_unparsed(tmp_path
 
 
 def _spellings_of_the_table():
-    """TOML texts holding [tool.stabcheck], in every way the grammar allows short of escapes (tested below)."""
+    """TOML texts holding [tool.stabcheck]: every quoting and spacing of each way to write it, then three escapes."""
     quotes, spaces = ("", '"', "'"), ("", " ", "\t")
     for q1, q2, space in itertools.product(quotes, quotes, spaces):
         tool, stabcheck, dot = f"{q1}tool{q1}", f"{q2}stabcheck{q2}", f"{space}.{space}"

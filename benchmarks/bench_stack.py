@@ -49,9 +49,24 @@ def perturbed_747(n: int, seed: int = 0) -> ConditionStack:
     lon = {k: v * rng.uniform(0.8, 1.2, n) for k, v in c.longitudinal.items()}
     lat = {k: v * rng.uniform(0.8, 1.2, n) for k, v in c.lateral.items()}
     m, r = c.mass, c.reference
-    return ConditionStack.from_arrays({"longitudinal": lon, "lateral": lat}, V=c.V, rho=c.rho, g=c.g, CL=c.CL,
-                                      alpha0=c.alpha0, gamma0=c.gamma0, m=m.m, A=m.A, B=m.B, C=m.C, E=m.E, S=r.S,
-                                      c=r.c, b=r.b, CLa=4.92)  # fmt: skip
+    return ConditionStack.from_arrays(
+        {"longitudinal": lon, "lateral": lat},
+        V=c.V,
+        rho=c.rho,
+        g=c.g,
+        CL=c.CL,
+        alpha0=c.alpha0,
+        gamma0=c.gamma0,
+        m=m.m,
+        A=m.A,
+        B=m.B,
+        C=m.C,
+        E=m.E,
+        S=r.S,
+        c=r.c,
+        b=r.b,
+        CLa=4.92,
+    )
 
 
 def state_matrices(stack: ConditionStack):
@@ -72,8 +87,10 @@ def machine() -> str:
     except OSError:
         pass
     blas = os.environ.get("OPENBLAS_CORETYPE")
-    return (f"machine: nproc {os.cpu_count()}, CPU {model}, numpy {np.__version__}, Python {platform.python_version()}"
-            + (f", OPENBLAS_CORETYPE={blas}" if blas else ""))  # fmt: skip
+    return (
+        f"machine: nproc {os.cpu_count()}, CPU {model}, numpy {np.__version__}, Python {platform.python_version()}"
+        + (f", OPENBLAS_CORETYPE={blas}" if blas else "")
+    )
 
 
 def interleaved(functions: dict, rounds: int) -> dict[str, list[float]]:
@@ -92,8 +109,10 @@ def speed(n: int, repeats: int = 3) -> None:
     stack = perturbed_747(n)
     lon, lat = state_matrices(stack)
     pieces = [state[start:stop] for state in (lon, lat) for start, stop in chunks(n)]  # as the pipeline takes them
-    configs = {profile: (default_config(profile), grading)
-               for profile, grading in (("notes", None), ("mil-f-8785c", Grading("III", "B")))}  # fmt: skip
+    configs = {
+        profile: (default_config(profile), grading)
+        for profile, grading in (("notes", None), ("mil-f-8785c", Grading("III", "B")))
+    }
     functions = {
         "eigvals": lambda: (np.linalg.eigvals(lon), np.linalg.eigvals(lat)),
         "eig": lambda: (np.linalg.eig(lon), np.linalg.eig(lat)),
@@ -109,13 +128,17 @@ def speed(n: int, repeats: int = 3) -> None:
         ratio = statistics.median(t / f for t, f in zip(times[name], floor, strict=True))
         return f"{best / n * 1e6:.1f} µs/condition (best of {repeats}), {ratio:.1f}x eigvals (median of rounds)"
 
-    print(f"numpy.linalg.eigvals of the two {n}-matrix stacks: {min(floor):.3f} s "
-          f"({min(floor) / n * 1e6:.1f} µs/condition, best of {repeats} rounds)")  # fmt: skip
+    print(
+        f"numpy.linalg.eigvals of the two {n}-matrix stacks: {min(floor):.3f} s "
+        f"({min(floor) / n * 1e6:.1f} µs/condition, best of {repeats} rounds)"
+    )
     print(f"numpy.linalg.eig (LAPACK's eigenvectors, for comparison): {figure('eig')}")
     fallback = [float(eigenvectors.eig_stack(state)[2].mean()) for state in (lon, lat)]
-    print(f"eigvals and eigenvectors from the roots (physics.eigenvectors, the pipeline's, in chunks of {CHUNK}): "
-          f"{figure('vectors')}; LAPACK's eig on {fallback[0]:.2%} (longitudinal), "
-          f"{fallback[1]:.2%} (lateral) of the rows")  # fmt: skip
+    print(
+        f"eigvals and eigenvectors from the roots (physics.eigenvectors, the pipeline's, in chunks of {CHUNK}): "
+        f"{figure('vectors')}; LAPACK's eig on {fallback[0]:.2%} (longitudinal), "
+        f"{fallback[1]:.2%} (lateral) of the rows"
+    )
     for profile in configs:
         print(f"pipeline, profile {profile}: {figure(profile)}")
 
@@ -136,8 +159,9 @@ def child(n: int, jobs: int) -> None:
 
 
 def in_child(n: int, jobs: int = 1) -> tuple[float, int]:
-    out = subprocess.run([sys.executable, __file__, "--child", str(n), str(jobs)], capture_output=True, text=True,
-                         check=True).stdout.split()  # fmt: skip
+    out = subprocess.run(
+        [sys.executable, __file__, "--child", str(n), str(jobs)], capture_output=True, text=True, check=True
+    ).stdout.split()
     return float(out[0]), int(out[1])
 
 
@@ -154,11 +178,15 @@ def main() -> None:
     small, large = (10_000, 100_000) if quick else (10_000, 1_000_000)
     _, small_peak = in_child(small)
     large_seconds, large_peak = in_child(large)
-    print(f"peak memory (ru_maxrss): {small} conditions {small_peak / 1024:.0f} MiB, {large} conditions "
-          f"{large_peak / 1024:.0f} MiB: {large_peak / small_peak:.2f}x")  # fmt: skip
+    print(
+        f"peak memory (ru_maxrss): {small} conditions {small_peak / 1024:.0f} MiB, {large} conditions "
+        f"{large_peak / 1024:.0f} MiB: {large_peak / small_peak:.2f}x"
+    )
     four_seconds, _ = in_child(large, 4)
-    print(f"{large} conditions: jobs 1 {large_seconds:.1f} s, jobs 4 {four_seconds:.1f} s: "
-          f"{large_seconds / four_seconds:.2f}x faster on {os.cpu_count()} cores")  # fmt: skip
+    print(
+        f"{large} conditions: jobs 1 {large_seconds:.1f} s, jobs 4 {four_seconds:.1f} s: "
+        f"{large_seconds / four_seconds:.2f}x faster on {os.cpu_count()} cores"
+    )
 
 
 if __name__ == "__main__":

@@ -19,8 +19,9 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).parent.parent
-TEMPLATE = (ROOT / "aircraft" / "navion-uncertain.yaml").read_text().split("    uncertainty:")[0].replace(
-    "    CL: 0.41\n", "")  # fmt: skip
+TEMPLATE = (
+    (ROOT / "aircraft" / "navion-uncertain.yaml").read_text().split("    uncertainty:")[0].replace("    CL: 0.41\n", "")
+)
 
 
 def command(text: str) -> float:
@@ -29,16 +30,22 @@ def command(text: str) -> float:
         path = Path(folder) / "case.yaml"
         path.write_text(text)
         start = time.perf_counter()
-        done = subprocess.run([sys.executable, "-m", "stabcheck", "--format", "csv", "-o", str(Path(folder) / "o.csv"),
-                               str(path)], capture_output=True, text=True, check=False)  # fmt: skip
+        done = subprocess.run(
+            [sys.executable, "-m", "stabcheck", "--format", "csv", "-o", str(Path(folder) / "o.csv"), str(path)],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
         elapsed = time.perf_counter() - start
         if done.returncode not in (0, 1):
             raise SystemExit(done.stderr)
         return elapsed
 
 
-PEAK = "import resource, subprocess, sys; subprocess.run(sys.argv[1:], capture_output=True); " \
-    "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)"  # fmt: skip
+PEAK = (
+    "import resource, subprocess, sys; subprocess.run(sys.argv[1:], capture_output=True); "
+    "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)"
+)
 
 
 def peak_kib(text: str, output_format: str) -> int:
@@ -46,9 +53,24 @@ def peak_kib(text: str, output_format: str) -> int:
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "case.yaml"
         path.write_text(text)
-        out = subprocess.run([sys.executable, "-c", PEAK, sys.executable, "-m", "stabcheck", "--format", output_format,
-                              "-o", str(Path(folder) / "o.txt"), str(path)], capture_output=True, text=True,
-                             check=True).stdout  # fmt: skip
+        out = subprocess.run(
+            [
+                sys.executable,
+                "-c",
+                PEAK,
+                sys.executable,
+                "-m",
+                "stabcheck",
+                "--format",
+                output_format,
+                "-o",
+                str(Path(folder) / "o.txt"),
+                str(path),
+            ],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
         return int(out.split()[-1])
 
 
@@ -67,21 +89,29 @@ def main() -> None:
     samples = int(sys.argv[2]) if len(sys.argv) > 2 else 1_000_000
     startup = command(TEMPLATE)
     sweep = TEMPLATE + f"    sweep:\n      V: {{from: 130, to: 260, steps: {points}}}\n"
-    monte_carlo = TEMPLATE + f"    uncertainty:\n      samples: {samples}\n      seed: 1\n" \
-        "      coefficients.Cnb: {relative: 0.3}\n      coefficients.Clb: {relative: 0.7}\n" \
-        "      coefficients.Cnr: {relative: 0.3}\n"  # fmt: skip
+    monte_carlo = (
+        TEMPLATE + f"    uncertainty:\n      samples: {samples}\n      seed: 1\n"
+        "      coefficients.Cnb: {relative: 0.3}\n      coefficients.Clb: {relative: 0.7}\n"
+        "      coefficients.Cnr: {relative: 0.3}\n"
+    )
     print(f"start-up (one condition): {startup:.2f} s")
     for label, text, n in (("sweep", sweep, points), ("Monte Carlo", monte_carlo, samples)):
         total = command(text)
         floor = lapack_floor(n)
         per = (total - startup) / n
-        print(f"{label}: {n} conditions in {total:.1f} s: {1e6 * per:.0f} us per condition; "
-              f"LAPACK floor {1e6 * floor / n:.2f} us per condition (two 4x4 eigvals); ratio {per * n / floor:.0f}")
+        print(
+            f"{label}: {n} conditions in {total:.1f} s: {1e6 * per:.0f} us per condition; "
+            f"LAPACK floor {1e6 * floor / n:.2f} us per condition (two 4x4 eigvals); ratio {per * n / floor:.0f}"
+        )
     for output_format in ("csv", "json"):
-        small, large = (peak_kib(TEMPLATE + f"    sweep:\n      V: {{from: 130, to: 260, steps: {k}}}\n", output_format)
-                        for k in (points, 10 * points))  # fmt: skip
-        print(f"peak memory, sweep --format {output_format}: {points} points {small / 1024:.0f} MiB, {10 * points} "
-              f"points {large / 1024:.0f} MiB ({(large - small) / 9 / points:.2f} KiB per further point)")
+        small, large = (
+            peak_kib(TEMPLATE + f"    sweep:\n      V: {{from: 130, to: 260, steps: {k}}}\n", output_format)
+            for k in (points, 10 * points)
+        )
+        print(
+            f"peak memory, sweep --format {output_format}: {points} points {small / 1024:.0f} MiB, {10 * points} "
+            f"points {large / 1024:.0f} MiB ({(large - small) / 9 / points:.2f} KiB per further point)"
+        )
 
 
 if __name__ == "__main__":

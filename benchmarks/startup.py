@@ -24,8 +24,15 @@ COMMANDS = {
     'python -c "import numpy"': [sys.executable, "-c", "import numpy"],
     'python -c "import numpy, yaml"': [sys.executable, "-c", "import numpy, yaml"],
     f"stabcheck --format json {FILE}": [sys.executable, "-m", "stabcheck", "--format", "json", FILE],
-    f"stabcheck check --format json {FILE} (through click)": [sys.executable, "-m", "stabcheck", "check",
-                                                               "--format", "json", FILE],
+    f"stabcheck check --format json {FILE} (through click)": [
+        sys.executable,
+        "-m",
+        "stabcheck",
+        "check",
+        "--format",
+        "json",
+        FILE,
+    ],
 }
 FLOOR = 'python -c "import numpy"'
 
@@ -47,8 +54,10 @@ def main() -> None:
     for _ in range(rounds):
         for name, command in COMMANDS.items():
             times[name].append(seconds(command))
-    print(f"{platform.python_implementation()} {platform.python_version()}, {os.cpu_count()} cores; "
-          f"median of {rounds} interleaved rounds")  # fmt: skip
+    print(
+        f"{platform.python_implementation()} {platform.python_version()}, {os.cpu_count()} cores; "
+        f"median of {rounds} interleaved rounds"
+    )
     for name, values in times.items():
         ratio = statistics.median(t / floor for t, floor in zip(values, times[FLOOR], strict=True))
         print(f"  {name}: {statistics.median(values) * 1e3:.0f} ms, {ratio:.2f}x import numpy")

@@ -47,8 +47,9 @@ def test_exact_roots_of_10000_conditions(benchmark):
 def test_command_start_to_finish(benchmark):
     """One file through the installed command, JSON out: Python start-up plus numpy dominate."""
     benchmark.pedantic(
-        lambda: subprocess.run([sys.executable, "-m", "stabcheck", "--format", "json", str(CASE)],
-                               check=True, capture_output=True),
+        lambda: subprocess.run(
+            [sys.executable, "-m", "stabcheck", "--format", "json", str(CASE)], check=True, capture_output=True
+        ),
         rounds=5,
         iterations=1,
     )

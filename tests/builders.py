@@ -27,10 +27,12 @@ def analysis(mode: str, roots, n_alpha: float = 10.0, phi_over_beta: float | Non
     if phi_over_beta is not None:
         shape = SimpleNamespace(ratios={"phi/beta": SimpleNamespace(magnitude=phi_over_beta, phase=0.0)})
     result = ModeResult(mode, characteristics(roots), AsymptoticResult(None), "normal", (0, 1), None, (), shape)
-    condition = SimpleNamespace(rho=2.0, V=1.0, g=1.0, reference=SimpleNamespace(S=1.0),
-                                mass=SimpleNamespace(m=1.0), CLa=n_alpha)
-    return SimpleNamespace(modes={mode: result}, condition=condition, lateral=SimpleNamespace(unidentified=()),
-                           longitudinal=None)
+    condition = SimpleNamespace(
+        rho=2.0, V=1.0, g=1.0, reference=SimpleNamespace(S=1.0), mass=SimpleNamespace(m=1.0), CLa=n_alpha
+    )
+    return SimpleNamespace(
+        modes={mode: result}, condition=condition, lateral=SimpleNamespace(unidentified=()), longitudinal=None
+    )
 
 
 def run(rule_id: str, analysis, category: str = "B", aircraft_class: str = "I", required_level: int = 1):

@@ -19,8 +19,16 @@ from tests.conftest import REFERENCE, ROOT, nonempty
 AIRCRAFT = ROOT / "aircraft"
 FILES = nonempty(sorted(AIRCRAFT.rglob("*.yaml")), "example aircraft files")  # aircraft/avl/ too
 EXPECT_FAIL = re.compile(r"^# expect-fail: ([a-z0-9-]+)\s*$", re.MULTILINE)
-RULES = {"phugoid-stable", "short-period-stable", "short-period-period", "dutch-roll-not-divergent",
-         "dutch-roll-period", "roll-damping", "roll-subsidence-stable", "spiral-time-to-double"}
+RULES = {
+    "phugoid-stable",
+    "short-period-stable",
+    "short-period-period",
+    "dutch-roll-not-divergent",
+    "dutch-roll-period",
+    "roll-damping",
+    "roll-subsidence-stable",
+    "spiral-time-to-double",
+}
 PUBLISHED = {"boeing-747-cruise": "etkin-747-cruise", "navion": "navion-nelson", "nt33a-approach": "nt33a-approach"}
 
 
@@ -52,8 +60,13 @@ def test_library_holds_five_published_aircraft_two_failing_examples_and_every_fo
     forms = {}
     for path in sound:
         (condition,) = yaml.safe_load(path.read_text())["conditions"]
-        form = "coefficients" if "avl" in condition else next(  # an AVL .st file gives coefficients
-            k for k in ("derivatives", "concise", "coefficients") if k in condition)
+        form = (
+            "coefficients"
+            if "avl" in condition
+            else next(  # an AVL .st file gives coefficients
+                k for k in ("derivatives", "concise", "coefficients") if k in condition
+            )
+        )
         forms.setdefault(form, []).append(path.stem)
     assert set(forms) == {"derivatives", "concise", "coefficients"}, forms
 
@@ -100,8 +113,12 @@ def test_library_copies_reproduce_the_published_results(run_cli, name):
 # magnitude): phugoid period tens of seconds to minutes, short period and Dutch roll periods of a few
 # seconds, roll time constant under ~1.5 s. Wide on purpose: they catch a units or axes slip
 # (a factor of g, 2V, or degrees for radians), not a rounding difference.
-RANGES = {"phugoid": ("period", 20.0, 400.0), "short_period": ("period", 1.25, 10.0),
-          "dutch_roll": ("period", 1.25, 10.0), "roll_subsidence": ("time_constant", 0.03, 1.5)}
+RANGES = {
+    "phugoid": ("period", 20.0, 400.0),
+    "short_period": ("period", 1.25, 10.0),
+    "dutch_roll": ("period", 1.25, 10.0),
+    "roll_subsidence": ("time_constant", 0.03, 1.5),
+}
 
 
 @pytest.mark.parametrize("name", ["cessna-182-cruise", "x15-mach2"])

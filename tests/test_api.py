@@ -13,9 +13,22 @@ import stabcheck
 from tests.conftest import ROOT
 
 EXPECTED_ALL = {
-    "load", "analyse", "check", "InputError", "ConfigError", "Aircraft", "FlightCondition", "ConditionAnalysis",
-    "ModeResult", "AsymptoticResult", "Characteristics", "Check", "Report", "FileResult", "ConditionResult",
-}  # fmt: skip
+    "load",
+    "analyse",
+    "check",
+    "InputError",
+    "ConfigError",
+    "Aircraft",
+    "FlightCondition",
+    "ConditionAnalysis",
+    "ModeResult",
+    "AsymptoticResult",
+    "Characteristics",
+    "Check",
+    "Report",
+    "FileResult",
+    "ConditionResult",
+}
 
 
 def test_all_lists_exactly_the_api():
@@ -26,10 +39,17 @@ def test_all_lists_exactly_the_api():
 
 def test_readme_example_runs_and_prints_what_it_says():
     readme = (ROOT / "README.md").read_text()
-    section = readme[readme.index("## Python API"):readme.index("## Development")]
+    section = readme[readme.index("## Python API") : readme.index("## Development")]
     code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
-    result = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120,
-                            check=False, env={"PYTHONPATH": str(ROOT / "src"), "PATH": "/usr/bin:/bin"})  # fmt: skip
+    result = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+        env={"PYTHONPATH": str(ROOT / "src"), "PATH": "/usr/bin:/bin"},
+    )
     assert result.returncode == 0, result.stderr
     lines = result.stdout.splitlines()
     assert lines[0] == "True 0" and lines[1] == "0.696"
@@ -53,6 +73,12 @@ def test_load_raises_input_error_with_the_commands_problems(tmp_path, run_cli):
 
 def test_import_is_light():
     code = "import sys, stabcheck; print(sorted(m for m in ('numpy', 'yaml', 'click', 'rich') if m in sys.modules))"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60,
-                         check=False, env={"PYTHONPATH": str(ROOT / "src")})  # fmt: skip
+    out = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+        env={"PYTHONPATH": str(ROOT / "src")},
+    )
     assert out.stdout.strip() == "[]"

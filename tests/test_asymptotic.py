@@ -49,9 +49,26 @@ def b747():
 
 def test_nondimensional_parameters_by_hand(b747):
     nd = b747.nondimensional
-    expected = {"t_star": 7.864, "xu": -0.05400, "zu": -0.7070, "zw": -2.460, "mw": -0.5116, "mq": -5.980,
-                "mwdot": -1.579, "b_": 2.245, "mu_c": 222.9, "nv": 0.09730, "lv": -0.1399, "lp": -0.08234,
-                "lr": 0.07600, "np": -0.01018, "nr": -0.06843, "a_": 0.02406, "c_": 0.06555, "mu_s": 31.11}  # fmt: skip
+    expected = {
+        "t_star": 7.864,
+        "xu": -0.05400,
+        "zu": -0.7070,
+        "zw": -2.460,
+        "mw": -0.5116,
+        "mq": -5.980,
+        "mwdot": -1.579,
+        "b_": 2.245,
+        "mu_c": 222.9,
+        "nv": 0.09730,
+        "lv": -0.1399,
+        "lp": -0.08234,
+        "lr": 0.07600,
+        "np": -0.01018,
+        "nr": -0.06843,
+        "a_": 0.02406,
+        "c_": 0.06555,
+        "mu_s": 31.11,
+    }
     for key, value in expected.items():
         assert nd[key] == pytest.approx(value, rel=HAND), key
 
@@ -96,8 +113,9 @@ def test_roll_spiral_quadratic_roots_are_near_eqs_12_and_13():
 
     The quadratic's roots, -5.254 and -0.05792, differ from the separated forms by about 1 %.
     """
-    roots = asymptotic.roll_spiral_quadratic(-0.1399, -0.08234, 0.07600, 0.09730, -0.01018, -0.06843,
-                                             0.02406, 0.06555, 0.654)  # fmt: skip
+    roots = asymptotic.roll_spiral_quadratic(
+        -0.1399, -0.08234, 0.07600, 0.09730, -0.01018, -0.06843, 0.02406, 0.06555, 0.654
+    )
     large, small = sorted(roots.real, key=abs, reverse=True)
     assert large == pytest.approx(-5.312, rel=0.02)
     assert small == pytest.approx(-0.05724, rel=0.02)

@@ -87,8 +87,9 @@ def test_shipped_avl_example_gives_the_navion_roots():
 
 def test_the_conditions_coefficients_override_avls(tmp_path):
     """Cnb 0.1 in the condition instead of AVL's 0.0701: Nv = rho V S b Cnb / 2 (Etkin & Reid Table 4.5)."""
-    path = write(tmp_path, HEAD + NAVION_MASS + condition(coefficients="      Cmadot: -4.36\n      Cnb: 0.1\n"),
-                 st=navion_st())  # fmt: skip
+    path = write(
+        tmp_path, HEAD + NAVION_MASS + condition(coefficients="      Cmadot: -4.36\n      Cnb: 0.1\n"), st=navion_st()
+    )
     c = load_file(path).conditions[0]
     assert c.lateral["Nv"] == pytest.approx(0.002378 * 176.0 * 184.0 * 33.4 * 0.1 / 2, rel=1e-12)
 
@@ -134,8 +135,11 @@ def test_mass_file_inertias_are_rotated_into_stability_axes_by_the_st_alpha(tmp_
 
 def test_a_stability_axis_condition_without_st_cannot_take_body_axis_mass_file_inertias(tmp_path):
     mass = "Lunit = 1.0 ft\nMunit = 1.0 slug\n85.4 0 0 0 1048 3000 3530\n"
-    text = NAVION.read_text().split("mass:")[0] + "mass:\n  avl: navion.mass\nconditions:" + \
-        NAVION.read_text().split("conditions:")[1]  # fmt: skip
+    text = (
+        NAVION.read_text().split("mass:")[0]
+        + "mass:\n  avl: navion.mass\nconditions:"
+        + NAVION.read_text().split("conditions:")[1]
+    )
     with pytest.raises(InputError, match=r"body-axis values.*avl:"):
         load_file(write(tmp_path, text, mass=mass))
 
@@ -189,7 +193,8 @@ def test_reference_may_be_omitted_only_when_every_condition_names_an_st_file(tmp
 def test_json_report_keeps_the_avl_files_and_control_derivatives(tmp_path, run_cli):
     st = navion_st().replace(
         "                             alpha                beta",
-        "                             alpha                beta              elevator d01")
+        "                             alpha                beta              elevator d01",
+    )
     cla = f" z' force CL |    CLa = {4.44:10.6f}"
     st = st.replace(cla, f"{cla}    CLd01 =   0.007000")
     path = write(tmp_path, HEAD + NAVION_MASS + condition(), st=st)
@@ -211,8 +216,12 @@ def test_github_annotation_of_an_st_problem_names_the_st_file(tmp_path, run_cli)
 
 
 def test_problems_in_a_mass_file_name_the_mass_file(tmp_path):
-    path = write(tmp_path, HEAD + "mass:\n  avl: navion.mass\n" + condition(), st=navion_st(),
-                 mass="Lunit = 1.0 ft\nMunit = 1.0 slug\n85.4 0 0 zero\n")  # fmt: skip
+    path = write(
+        tmp_path,
+        HEAD + "mass:\n  avl: navion.mass\n" + condition(),
+        st=navion_st(),
+        mass="Lunit = 1.0 ft\nMunit = 1.0 slug\n85.4 0 0 zero\n",
+    )
     with pytest.raises(InputError) as error:
         load_file(path)
     assert [(p.file, p.line) for p in error.value.problems] == [(str(tmp_path / "navion.mass"), 3)]

@@ -26,7 +26,8 @@ from stabcheck.physics import axes
 #   Iyy = 5/12 + 2(4 + 0.25) + 2(4 + 0.25)               = 209/12
 #   Izz = 10/3 + 2(4) + 2(4) + 2(1)(4)                   = 82/3
 #   Ixz = 0.1 + 2(-2)(-0.5) + 2(2)(0.5)                  = 4.1,   Ixy = Iyz = 0
-MASS = """\
+MASS = (
+    """\
 #  test aircraft: point masses and a box
 !  lengths in m, masses in kg
 Lunit = 1.0 m
@@ -43,7 +44,10 @@ rho = 1.225
 *  1.
    1.0    1.0   2.0   0.5                                               ! right wing
    1.0    1.0  -2.0   0.5                                               ! left wing
-""".replace("IXX", repr(37 / 24)).replace("IYY", repr(5 / 24)).replace("IZZ", repr(10 / 6))
+""".replace("IXX", repr(37 / 24))
+    .replace("IYY", repr(5 / 24))
+    .replace("IZZ", repr(10 / 6))
+)
 
 
 def test_mass_totals_worked_by_hand():
@@ -105,16 +109,19 @@ def test_inertia_in_stability_axes():
     assert E_body == pytest.approx(970056 * 1.35581795, rel=0.015)
 
 
-@pytest.mark.parametrize("text, line, message", [
-    ("Lunit = 1 m\nMunit = 1 kg\n1 2 x 0\n", 3, "expected a number, found 'x'"),
-    ("Lunit = 1 m\nMunit = 1 kg\n1 2 3\n", 3, "expected 4 to 10 numbers"),
-    ("Lunit = 1 m\nMunit = 1 kg\nLumit = 2 m\n1 0 0 0\n", 3, "unknown parameter 'Lumit'"),
-    ("Lunit = 1 furlong\nMunit = 1 kg\n1 0 0 0\n", 1, "Lunit: expected a unit name"),
-    ("Munit = 1 kg\n1 0 0 0\n", None, "missing Lunit"),
-    ("Lunit = 1 m\nMunit = 1 kg\n* 1 2 y\n1 0 0 0\n", 3, "expected a number, found 'y'"),
-    ("Lunit = 1 m\nMunit = 1 kg\n# nothing\n", None, "no mass rows"),
-    ("Lunit = 1 m\nMunit = 1 kg\n-1 0 0 0\n", None, "total mass is -1"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "text, line, message",
+    [
+        ("Lunit = 1 m\nMunit = 1 kg\n1 2 x 0\n", 3, "expected a number, found 'x'"),
+        ("Lunit = 1 m\nMunit = 1 kg\n1 2 3\n", 3, "expected 4 to 10 numbers"),
+        ("Lunit = 1 m\nMunit = 1 kg\nLumit = 2 m\n1 0 0 0\n", 3, "unknown parameter 'Lumit'"),
+        ("Lunit = 1 furlong\nMunit = 1 kg\n1 0 0 0\n", 1, "Lunit: expected a unit name"),
+        ("Munit = 1 kg\n1 0 0 0\n", None, "missing Lunit"),
+        ("Lunit = 1 m\nMunit = 1 kg\n* 1 2 y\n1 0 0 0\n", 3, "expected a number, found 'y'"),
+        ("Lunit = 1 m\nMunit = 1 kg\n# nothing\n", None, "no mass rows"),
+        ("Lunit = 1 m\nMunit = 1 kg\n-1 0 0 0\n", None, "total mass is -1"),
+    ],
+)
 def test_mass_errors_name_the_file_and_line(text, line, message):
     with pytest.raises(AvlError) as caught:
         read_mass(text, "bad.mass")

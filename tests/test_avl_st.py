@@ -29,8 +29,8 @@ def st_text(co: dict, reference: dict, CL: float, cd_rows: bool = True, alpha: f
     def v(key):
         return f"{float(co.get(key, 0.0)):10.6f}"
 
-    cd = (f" x' force CD |    CDa = {v('CDa')}    CDb = {v('zero')}\n" if cd_rows else "")
-    cd_rates = (f" x' force CD |    CDp = {v('zero')}    CDq = {v('zero')}    CDr = {v('zero')}\n" if cd_rows else "")
+    cd = f" x' force CD |    CDa = {v('CDa')}    CDb = {v('zero')}\n" if cd_rows else ""
+    cd_rates = f" x' force CD |    CDp = {v('zero')}    CDq = {v('zero')}    CDr = {v('zero')}\n" if cd_rows else ""
     return f"""\
  ---------------------------------------------------------------
  Vortex Lattice Output -- Total Forces
@@ -40,7 +40,7 @@ def st_text(co: dict, reference: dict, CL: float, cd_rows: bool = True, alpha: f
      # Strips   =  84
      # Vortices = 1008
 
-  Sref = {reference['S']:9.4f}       Cref = {reference['c']:9.5f}       Bref = {reference['b']:9.4f}
+  Sref = {reference["S"]:9.4f}       Cref = {reference["c"]:9.5f}       Bref = {reference["b"]:9.4f}
   Xref =    0.0000       Yref =    0.0000       Zref =    0.0000
 
  Standard axis orientation,  X fwd, Z down
@@ -56,7 +56,7 @@ def st_text(co: dict, reference: dict, CL: float, cd_rows: bool = True, alpha: f
   CZtot = {-CL:10.6f}     Cntot =   0.00000     Cn'tot =   0.00000
 
   CLtot = {CL:10.6f}
-  CDtot = {co['CD']:10.6f}
+  CDtot = {co["CD"]:10.6f}
   CDvis =   0.03500     CDind =   0.01500
   CLff  =   0.41000     CDff  =   0.01500    | Trefftz
   CYff  =   0.00000         e =    0.7800    | Plane
@@ -67,19 +67,19 @@ def st_text(co: dict, reference: dict, CL: float, cd_rows: bool = True, alpha: f
 
                              alpha                beta
                   ----------------    ----------------
- z' force CL |    CLa = {v('CLa')}    CLb = {v('zero')}
- y  force CY |    CYa = {v('zero')}    CYb = {v('CYb')}
-{cd} x' mom.  Cl'|    Cla = {v('zero')}    Clb = {v('Clb')}
- y  mom.  Cm |    Cma = {v('Cma')}    Cmb = {v('zero')}
- z' mom.  Cn'|    Cna = {v('zero')}    Cnb = {v('Cnb')}
+ z' force CL |    CLa = {v("CLa")}    CLb = {v("zero")}
+ y  force CY |    CYa = {v("zero")}    CYb = {v("CYb")}
+{cd} x' mom.  Cl'|    Cla = {v("zero")}    Clb = {v("Clb")}
+ y  mom.  Cm |    Cma = {v("Cma")}    Cmb = {v("zero")}
+ z' mom.  Cn'|    Cna = {v("zero")}    Cnb = {v("Cnb")}
 
                      roll rate  p'      pitch rate  q'        yaw rate  r'
                   ----------------    ----------------    ----------------
- z' force CL |    CLp = {v('zero')}    CLq = {v('CLq')}    CLr = {v('zero')}
- y  force CY |    CYp = {v('CYp')}    CYq = {v('zero')}    CYr = {v('CYr')}
-{cd_rates} x' mom.  Cl'|    Clp = {v('Clp')}    Clq = {v('zero')}    Clr = {v('Clr')}
- y  mom.  Cm |    Cmp = {v('zero')}    Cmq = {v('Cmq')}    Cmr = {v('zero')}
- z' mom.  Cn'|    Cnp = {v('Cnp')}    Cnq = {v('zero')}    Cnr = {v('Cnr')}
+ z' force CL |    CLp = {v("zero")}    CLq = {v("CLq")}    CLr = {v("zero")}
+ y  force CY |    CYp = {v("CYp")}    CYq = {v("zero")}    CYr = {v("CYr")}
+{cd_rates} x' mom.  Cl'|    Clp = {v("Clp")}    Clq = {v("zero")}    Clr = {v("Clr")}
+ y  mom.  Cm |    Cmp = {v("zero")}    Cmq = {v("Cmq")}    Cmr = {v("zero")}
+ z' mom.  Cn'|    Cnp = {v("Cnp")}    Cnq = {v("zero")}    Cnr = {v("Cnr")}
 
 
  Neutral point  Xnp =   1.234567
@@ -115,13 +115,19 @@ def test_navion_from_avl_gives_the_same_roots():
     data = navion_data()
     st = read_st(navion_st(), "navion.st")
     co = {**st.coefficients, "Cmadot": data["conditions"][0]["coefficients"]["Cmadot"]}
-    text = NAVION.read_text().split("    coefficients:")[0] + "    coefficients:\n" + "".join(
-        f"      {k}: {v!r}\n" for k, v in co.items())
+    text = (
+        NAVION.read_text().split("    coefficients:")[0]
+        + "    coefficients:\n"
+        + "".join(f"      {k}: {v!r}\n" for k, v in co.items())
+    )
     restated = analyse(load_text(text, "navion-avl.yaml").conditions[0])
     original = analyse(load_file(NAVION).conditions[0])
     for motion in ("longitudinal", "lateral"):
-        for a, b in zip(sorted(getattr(restated, motion).roots, key=lambda z: (z.real, z.imag)),
-                        sorted(getattr(original, motion).roots, key=lambda z: (z.real, z.imag)), strict=True):
+        for a, b in zip(
+            sorted(getattr(restated, motion).roots, key=lambda z: (z.real, z.imag)),
+            sorted(getattr(original, motion).roots, key=lambda z: (z.real, z.imag)),
+            strict=True,
+        ):
             assert abs(a - b) <= 1e-9 * abs(b)
 
 
@@ -211,24 +217,45 @@ REAL_LAYOUT = """\
 def test_real_layout_parses():
     st = read_st(REAL_LAYOUT, "trainer.st")
     assert st.coefficients == {
-        "CLa": 5.12, "CDa": 0.081, "Cma": -1.1, "CLq": 7.4, "Cmq": -13.2, "CYb": -0.31, "Clb": -0.052,
-        "Cnb": 0.061, "CYp": -0.12, "Clp": -0.52, "Cnp": -0.041, "CYr": 0.25, "Clr": 0.13, "Cnr": -0.083,
+        "CLa": 5.12,
+        "CDa": 0.081,
+        "Cma": -1.1,
+        "CLq": 7.4,
+        "Cmq": -13.2,
+        "CYb": -0.31,
+        "Clb": -0.052,
+        "Cnb": 0.061,
+        "CYp": -0.12,
+        "Clp": -0.52,
+        "Cnp": -0.041,
+        "CYr": 0.25,
+        "Clr": 0.13,
+        "Cnr": -0.083,
         "CD": 0.0231,
-    }  # fmt: skip
+    }
     assert st.values["Cmb"] == -10.123456  # glued to its "="
     assert st.CL == 0.52 and st.alpha == 2.5 and st.mach == 0.05
     assert st.reference == {"S": 1.5, "c": 0.25, "b": 6.0} and st.reference_point == (0.08, 0.0, 0.0)
     assert set(st.controls) == {"flap", "aileron", "elevator"}
-    assert st.controls["elevator"] == {"CL": 0.0065, "CY": 0.0, "Cl": 0.0, "Cm": -0.022, "Cn": 0.0,
-                                       "CDff": 0.00006, "e": -0.001}  # fmt: skip
+    assert st.controls["elevator"] == {
+        "CL": 0.0065,
+        "CY": 0.0,
+        "Cl": 0.0,
+        "Cm": -0.022,
+        "Cn": 0.0,
+        "CDff": 0.00006,
+        "e": -0.001,
+    }
     assert st.controls["aileron"]["Cl"] == -0.0041
     assert st.neutral_point == 0.1234 and st.spiral_ratio == 0.541215 and st.span_efficiency == 0.9312
     assert missing_coefficients(st, set()) == []
 
 
 def test_control_names_written_before_their_slots():
-    text = REAL_LAYOUT.replace("                  flap         d01     aileron      d02     elevator     d03",
-                               "                  d01  flap           d02  aileron        d03  elevator")
+    text = REAL_LAYOUT.replace(
+        "                  flap         d01     aileron      d02     elevator     d03",
+        "                  d01  flap           d02  aileron        d03  elevator",
+    )
     assert set(read_st(text, "trainer.st").controls) == {"flap", "aileron", "elevator"}
 
 

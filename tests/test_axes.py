@@ -48,11 +48,34 @@ def test_rotation_by_zero_changes_nothing():
 
 # A light aircraft's body-axis derivatives (SI, m = 1000 kg, V = 100 m/s), each scaled by a factor
 # the test draws, so every generated aircraft is physical and its roots distinct.
-BASE_LONGITUDINAL = {"Xu": -40.0, "Xw": 60.0, "Xq": -200.0, "Xudot": -5.0, "Xwdot": 8.0,
-                     "Zu": -400.0, "Zw": -2500.0, "Zq": -4000.0, "Zudot": 6.0, "Zwdot": -40.0,
-                     "Mu": 10.0, "Mw": -900.0, "Mq": -9000.0, "Mudot": -2.0, "Mwdot": -60.0}  # fmt: skip
-BASE_LATERAL = {"Yv": -300.0, "Yp": -100.0, "Yr": 400.0, "Lv": -500.0, "Lp": -20000.0, "Lr": 4000.0,
-                "Nv": 600.0, "Np": -1500.0, "Nr": -5000.0}  # fmt: skip
+BASE_LONGITUDINAL = {
+    "Xu": -40.0,
+    "Xw": 60.0,
+    "Xq": -200.0,
+    "Xudot": -5.0,
+    "Xwdot": 8.0,
+    "Zu": -400.0,
+    "Zw": -2500.0,
+    "Zq": -4000.0,
+    "Zudot": 6.0,
+    "Zwdot": -40.0,
+    "Mu": 10.0,
+    "Mw": -900.0,
+    "Mq": -9000.0,
+    "Mudot": -2.0,
+    "Mwdot": -60.0,
+}
+BASE_LATERAL = {
+    "Yv": -300.0,
+    "Yp": -100.0,
+    "Yr": 400.0,
+    "Lv": -500.0,
+    "Lp": -20000.0,
+    "Lr": 4000.0,
+    "Nv": 600.0,
+    "Np": -1500.0,
+    "Nr": -5000.0,
+}
 factor = st.floats(0.5, 2.0)
 
 
@@ -76,14 +99,16 @@ def test_exact_eigenvalues_identical_in_body_and_stability_axes(alpha_deg, gamma
     body = equations.state_matrix(*equations.longitudinal_matrices(dl, m, B, U0, W0, a + gam, g))
     ds = axes.longitudinal_to_stability(dl, a)
     stab = equations.state_matrix(*equations.longitudinal_matrices(ds, m, B, V, 0.0, gam, g))
-    assert np.allclose(np.sort_complex(np.linalg.eigvals(body)), np.sort_complex(np.linalg.eigvals(stab)),
-                       rtol=1e-8, atol=1e-10)  # fmt: skip
+    assert np.allclose(
+        np.sort_complex(np.linalg.eigvals(body)), np.sort_complex(np.linalg.eigvals(stab)), rtol=1e-8, atol=1e-10
+    )
 
     body = equations.state_matrix(*equations.lateral_matrices(dt, m, A, C, E, U0, W0, a + gam, g))
     ds, As, Cs, Es = axes.lateral_to_stability(dt, A, C, E, a)
     stab = equations.state_matrix(*equations.lateral_matrices(ds, m, As, Cs, Es, V, 0.0, gam, g))
-    assert np.allclose(np.sort_complex(np.linalg.eigvals(body)), np.sort_complex(np.linalg.eigvals(stab)),
-                       rtol=1e-8, atol=1e-10)  # fmt: skip
+    assert np.allclose(
+        np.sort_complex(np.linalg.eigvals(body)), np.sort_complex(np.linalg.eigvals(stab)), rtol=1e-8, atol=1e-10
+    )
 
 
 def test_nt33a_dutch_roll_needs_the_w0_and_tan_theta_terms():
@@ -96,8 +121,9 @@ def test_nt33a_dutch_roll_needs_the_w0_and_tan_theta_terms():
     condition = load_file(REFERENCE / "nt33a-approach.yaml").conditions[0]
     assert analyse(condition).modes["dutch_roll"].exact.damping_ratio == pytest.approx(0.0609, rel=0.01)
     mass = condition.mass
-    wrong = equations.lateral_matrices(condition.lateral, mass.m, mass.A, mass.C, mass.E, condition.V, 0.0, 0.0,
-                                      condition.g)  # fmt: skip
+    wrong = equations.lateral_matrices(
+        condition.lateral, mass.m, mass.A, mass.C, mass.E, condition.V, 0.0, 0.0, condition.g
+    )
     roots = np.linalg.eigvals(equations.state_matrix(*wrong))
     pair = max(roots, key=lambda z: z.imag)
     assert -pair.real / abs(pair) == pytest.approx(0.028, abs=0.004)

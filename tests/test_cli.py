@@ -44,8 +44,15 @@ def test_json_report_has_the_spec_keys(run_cli):
     assert set(condition["modes"]) >= {"phugoid", "short_period", "dutch_roll", "roll_subsidence", "spiral"}
     phugoid = condition["modes"]["phugoid"]
     assert phugoid["identification"] == "normal"
-    assert set(phugoid["exact"]) >= {"eigenvalues", "natural_frequency", "damping_ratio", "period",
-                                     "time_to_half", "time_to_double", "time_constant"}  # fmt: skip
+    assert set(phugoid["exact"]) >= {
+        "eigenvalues",
+        "natural_frequency",
+        "damping_ratio",
+        "period",
+        "time_to_half",
+        "time_to_double",
+        "time_constant",
+    }
     re, im = phugoid["exact"]["eigenvalues"][0]
     assert abs(re - -0.003289) < 0.005 * 0.003289 and abs(im - 0.06723) < 0.005 * 0.06723
     assert phugoid["exact"]["time_to_double"] is None

@@ -35,9 +35,16 @@ def test_defaults_cover_every_registered_rule_and_the_notes_limits():
     assert tuple(data["profiles"]) == vocabulary.PROFILES
     # The notes' limits of SPEC section 3 live in the data file only.
     limits = {rule_id: data["rules"][rule_id]["limit"] for rule_id in data["profiles"]["notes"]}
-    assert limits == {"phugoid-stable": 0.0, "short-period-stable": 0.0, "short-period-period": 1.25,
-                      "dutch-roll-not-divergent": 0.0, "dutch-roll-period": 1.25, "roll-damping": 0.0,
-                      "roll-subsidence-stable": 0.0, "spiral-time-to-double": 20.0}
+    assert limits == {
+        "phugoid-stable": 0.0,
+        "short-period-stable": 0.0,
+        "short-period-period": 1.25,
+        "dutch-roll-not-divergent": 0.0,
+        "dutch-roll-period": 1.25,
+        "roll-damping": 0.0,
+        "roll-subsidence-stable": 0.0,
+        "spiral-time-to-double": 20.0,
+    }
 
 
 def _typed(value):
@@ -114,16 +121,24 @@ def test_unknown_rule_id_is_rejected_before_any_computation(project, run_cli):
     assert "stabcheck.yaml:2:3: rules.mil-dutchroll: unknown rule id (did you mean mil-dutch-roll?)" in result.stderr
 
 
-@pytest.mark.parametrize("text, expected", [
-    ("rules:\n  mil-spiral: {min-time-to-dubble: {B: [1, 2, 3]}}\n",
-     "unknown option (did you mean min-time-to-double?)"),
-    ("rules:\n  mil-spiral: {min-time-to-double: {B: [1, 2]}}\n", "expected a list of 3 values"),
-    ("rules:\n  mil-spiral: {min-time-to-double: {D: [1, 2, 3]}}\n", "rules.mil-spiral.min-time-to-double.D: unknown"),
-    ("rules:\n  short-period-period: {limit: fast}\n", "expected a number, found 'fast'"),
-    ("required-level: 4\n", "expected one of 1, 2, 3"),
-    ("profile: mil-8785\n", "expected one of notes, mil-f-8785c"),
-    ("rulez: {}\n", "unknown key (did you mean rules?)"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (
+            "rules:\n  mil-spiral: {min-time-to-dubble: {B: [1, 2, 3]}}\n",
+            "unknown option (did you mean min-time-to-double?)",
+        ),
+        ("rules:\n  mil-spiral: {min-time-to-double: {B: [1, 2]}}\n", "expected a list of 3 values"),
+        (
+            "rules:\n  mil-spiral: {min-time-to-double: {D: [1, 2, 3]}}\n",
+            "rules.mil-spiral.min-time-to-double.D: unknown",
+        ),
+        ("rules:\n  short-period-period: {limit: fast}\n", "expected a number, found 'fast'"),
+        ("required-level: 4\n", "expected one of 1, 2, 3"),
+        ("profile: mil-8785\n", "expected one of notes, mil-f-8785c"),
+        ("rulez: {}\n", "unknown key (did you mean rules?)"),
+    ],
+)
 def test_invalid_configurations(tmp_path, text, expected):
     path = tmp_path / "stabcheck.yaml"
     path.write_text(text)
@@ -144,8 +159,9 @@ def test_class_and_category_from_the_command_line(tmp_path, run_cli):
     missing = run_cli("--profile", "mil-f-8785c", tmp_path / "navion.yaml")
     assert missing.exit_code == 2 and "needs the aircraft Class" in missing.stderr
     assert "needs the flight-phase Category" in missing.stderr
-    result = run_cli("--profile", "mil-f-8785c", "--class", "I", "--category", "B", "--format", "json",
-                     tmp_path / "navion.yaml")  # fmt: skip
+    result = run_cli(
+        "--profile", "mil-f-8785c", "--class", "I", "--category", "B", "--format", "json", tmp_path / "navion.yaml"
+    )
     assert result.exit_code == 0, result.stderr
     import json
 

@@ -10,17 +10,26 @@ import pytest
 from stabcheck.config import ConfigError, load_config
 
 
-@pytest.mark.parametrize("name, text, message", [
-    ("pyproject.toml", "tool = 5\n", "pyproject.toml:1:1: tool: expected [tool] to be a table, found 5"),
-    ("pyproject.toml", "[tool]\nstabcheck = 5\n",
-     "pyproject.toml:2:1: tool.stabcheck: expected [tool.stabcheck] to be a table, found 5"),
-    ("pyproject.toml", "[tool.stabcheck]\nrules = 3\n",
-     "pyproject.toml:2:1: tool.stabcheck.rules: expected a mapping of rule ids, found 3"),
-    ("pyproject.toml", "[tool.stabcheck\n", "pyproject.toml:1:16: TOML syntax error: "),
-    ("stabcheck.yaml", 'profile: !!bool "yes"\n', "stabcheck.yaml:1:10: !!bool 'yes' is not valid YAML 1.2"),
-    ("stabcheck.yaml", "profile: !custom notes\n", "stabcheck.yaml:1:10: unsupported tag '!custom'"),
-    ("stabcheck.yaml", b"profile: \xff\n", "stabcheck.yaml:1:1: the configuration is not UTF-8 text (byte 0xff)"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "name, text, message",
+    [
+        ("pyproject.toml", "tool = 5\n", "pyproject.toml:1:1: tool: expected [tool] to be a table, found 5"),
+        (
+            "pyproject.toml",
+            "[tool]\nstabcheck = 5\n",
+            "pyproject.toml:2:1: tool.stabcheck: expected [tool.stabcheck] to be a table, found 5",
+        ),
+        (
+            "pyproject.toml",
+            "[tool.stabcheck]\nrules = 3\n",
+            "pyproject.toml:2:1: tool.stabcheck.rules: expected a mapping of rule ids, found 3",
+        ),
+        ("pyproject.toml", "[tool.stabcheck\n", "pyproject.toml:1:16: TOML syntax error: "),
+        ("stabcheck.yaml", 'profile: !!bool "yes"\n', "stabcheck.yaml:1:10: !!bool 'yes' is not valid YAML 1.2"),
+        ("stabcheck.yaml", "profile: !custom notes\n", "stabcheck.yaml:1:10: unsupported tag '!custom'"),
+        ("stabcheck.yaml", b"profile: \xff\n", "stabcheck.yaml:1:1: the configuration is not UTF-8 text (byte 0xff)"),
+    ],
+)
 def test_configuration_problems_name_the_file_and_line(tmp_path, name, text, message):
     path = tmp_path / name
     path.write_bytes(text if isinstance(text, bytes) else text.encode())
@@ -29,13 +38,18 @@ def test_configuration_problems_name_the_file_and_line(tmp_path, name, text, mes
     assert str(info.value).startswith(str(tmp_path / message)), str(info.value)
 
 
-@pytest.mark.parametrize("text, message", [
-    # names stabcheck, so it may hold the table: read, and the broken [tool] reported
-    ('name = "stabcheck-demo"\ntool = 5\n', "pyproject.toml:2:1: tool: expected [tool] to be a table, found 5"),
-    # a quoted key spelling stabcheck by an escape is stabcheck's table too
-    ('name = "demo"\n[tool."stab\\u0063heck"]\nprofile = 5\n',
-     "pyproject.toml:3:1: tool.stabcheck.profile: expected one of notes, mil-f-8785c, found 5"),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        # names stabcheck, so it may hold the table: read, and the broken [tool] reported
+        ('name = "stabcheck-demo"\ntool = 5\n', "pyproject.toml:2:1: tool: expected [tool] to be a table, found 5"),
+        # a quoted key spelling stabcheck by an escape is stabcheck's table too
+        (
+            'name = "demo"\n[tool."stab\\u0063heck"]\nprofile = 5\n',
+            "pyproject.toml:3:1: tool.stabcheck.profile: expected one of notes, mil-f-8785c, found 5",
+        ),
+    ],
+)
 def test_a_broken_tool_table_found_by_search_is_reported_not_skipped(tmp_path, text, message):
     (tmp_path / "pyproject.toml").write_text(text)
     (tmp_path / "a.yaml").write_text("stabcheck: 1\n")
@@ -80,7 +94,7 @@ def _spellings_of_the_table():
         yield f"[{tool}.other]\n[{tool}]\n{stabcheck}.x = 1\n"
     yield '[tool."stab\\u0063heck"]\n'
     yield '["\\u0074ool".stabcheck]\n'
-    yield "[tool.\"stab\\U00000063heck\"]\n"
+    yield '[tool."stab\\U00000063heck"]\n'
 
 
 def test_every_spelling_of_the_table_is_read():
@@ -94,13 +108,16 @@ def test_every_spelling_of_the_table_is_read():
         assert may_hold_tool_table(text), text
 
 
-@pytest.mark.parametrize("text", [
-    Path(__file__).parents[1].joinpath("pyproject.toml").read_text(),  # stabcheck's own: names it, no table
-    '[project]\nname = "stabcheck"\ndependencies = ["stabcheck>=0.2"]\n[project.scripts]\nstabcheck = "x:y"\n',
-    "[tool.ruff]\n# stabcheck's settings are in stabcheck.yaml\n[tools]\nstabcheck = 1\n",
-    "[x.tool]\nstabcheck = 1\n",
-    "tool = 5\n",  # broken, but cannot hold the table
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "text",
+    [
+        Path(__file__).parents[1].joinpath("pyproject.toml").read_text(),  # stabcheck's own: names it, no table
+        '[project]\nname = "stabcheck"\ndependencies = ["stabcheck>=0.2"]\n[project.scripts]\nstabcheck = "x:y"\n',
+        "[tool.ruff]\n# stabcheck's settings are in stabcheck.yaml\n[tools]\nstabcheck = 1\n",
+        "[x.tool]\nstabcheck = 1\n",
+        "tool = 5\n",  # broken, but cannot hold the table
+    ],
+)
 def test_a_text_that_cannot_hold_the_table_is_not_read(text):
     from stabcheck.config import _tomllib, may_hold_tool_table
 

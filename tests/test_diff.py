@@ -74,8 +74,9 @@ def test_table_shows_the_modes_side_by_side_and_the_changed_verdict(run_cli):
     assert result.exit_code == 1
     text = result.stdout
     assert "(matched by name)" in text and "spiral-time-to-double: pass -> fail" in text
-    table = [line for line in text.splitlines()
-             if str(OLD) not in line and not line.startswith(("    old:", "    new:"))]  # paths, messages: any length
+    table = [
+        line for line in text.splitlines() if str(OLD) not in line and not line.startswith(("    old:", "    new:"))
+    ]  # paths, messages: any length
     assert max(len(line) for line in table) <= 80  # the modes table fits an 80-column terminal
     assert text.splitlines()[-1] == "stabcheck diff: 1 condition(s), 1 rule(s) pass -> fail, 0 fail -> pass"
 

@@ -45,8 +45,13 @@ def readme_pictures() -> set[str]:
 @pytest.fixture(scope="module")
 def made(tmp_path_factory):
     folder = tmp_path_factory.mktemp("pictures")
-    subprocess.run([sys.executable, str(DOCS / "make_pictures.py"), str(folder)], check=True, cwd=ROOT,
-                   env={**os.environ, "PYTHONPATH": str(ROOT / "src")}, timeout=300)  # fmt: skip
+    subprocess.run(
+        [sys.executable, str(DOCS / "make_pictures.py"), str(folder)],
+        check=True,
+        cwd=ROOT,
+        env={**os.environ, "PYTHONPATH": str(ROOT / "src")},
+        timeout=300,
+    )
     return folder
 
 

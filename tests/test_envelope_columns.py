@@ -99,13 +99,23 @@ def test_points_index_like_a_tuple(tmp_path, monkeypatch):
 
 
 # json.dumps's own indented text is the reference for report.json_text.dumps.
-SCALARS = st.one_of(st.none(), st.booleans(), st.integers(-(2**70), 2**70),
-                    st.floats(allow_nan=False, allow_infinity=False), st.text(max_size=8))  # fmt: skip
-KEYS = st.one_of(st.text(max_size=6), st.integers(-5, 5), st.booleans(), st.none(),
-                 st.floats(allow_nan=False, allow_infinity=False))  # fmt: skip
-VALUES = st.recursive(SCALARS, lambda inner: st.one_of(st.lists(inner, max_size=4), st.tuples(inner, inner),
-                                                       st.dictionaries(KEYS, inner, max_size=4)),
-                      max_leaves=30)  # fmt: skip
+SCALARS = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(-(2**70), 2**70),
+    st.floats(allow_nan=False, allow_infinity=False),
+    st.text(max_size=8),
+)
+KEYS = st.one_of(
+    st.text(max_size=6), st.integers(-5, 5), st.booleans(), st.none(), st.floats(allow_nan=False, allow_infinity=False)
+)
+VALUES = st.recursive(
+    SCALARS,
+    lambda inner: st.one_of(
+        st.lists(inner, max_size=4), st.tuples(inner, inner), st.dictionaries(KEYS, inner, max_size=4)
+    ),
+    max_leaves=30,
+)
 
 
 @settings(max_examples=400, deadline=None)
@@ -115,7 +125,7 @@ def test_json_text_is_json_dumps_indented_text(value):
     assert dumps(value) == expected
 
 
-@pytest.mark.parametrize("value", ["lone \ud800 surrogate", {"k\udfff": ["\x00\n\"\\ é \u2028"]}, [[[]], {}]])
+@pytest.mark.parametrize("value", ["lone \ud800 surrogate", {"k\udfff": ['\x00\n"\\ é \u2028']}, [[[]], {}]])
 def test_json_text_escapes_as_the_json_report_did(value):
     assert dumps(value) == json.dumps(json_safe(value), indent=2, ensure_ascii=False, allow_nan=False)
 

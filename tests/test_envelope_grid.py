@@ -45,25 +45,34 @@ COEFFICIENTS = """    coefficients:
       Clr: 0.107
       Cnr: -0.125
 """
-SWEPT = HEAD + """  - name: cruise
+SWEPT = (
+    HEAD
+    + """  - name: cruise
     V: 176.0
     altitude: 0
     g: 32.2
-""" + COEFFICIENTS + """    sweep:
+"""
+    + COEFFICIENTS
+    + """    sweep:
       V: {from: 150, to: 200, steps: 3}
       altitude: [0, 5000]
       mass.W: [2400, 2750]
 """
+)
 
 
 def by_hand(name: str, V: float, altitude: float, W: float) -> str:
     """The grid point as a user would write it: the same condition with the values typed in."""
-    return HEAD + f"""  - name: {name}
+    return (
+        HEAD
+        + f"""  - name: {name}
     V: {V}
     altitude: {altitude}
     g: 32.2
     mass: {{W: {W}}}
-""" + COEFFICIENTS
+"""
+        + COEFFICIENTS
+    )
 
 
 def sweep_of(text: str):
@@ -71,8 +80,13 @@ def sweep_of(text: str):
     check = Checker(document)
     condition = document.data["conditions"][0]
     data = document.data
-    spec = parse_sweep(check, condition["sweep"], ("conditions", 0, "sweep"), condition,
-                       Context(data["units"], data["mass"], data["reference"]))  # fmt: skip
+    spec = parse_sweep(
+        check,
+        condition["sweep"],
+        ("conditions", 0, "sweep"),
+        condition,
+        Context(data["units"], data["mass"], data["reference"]),
+    )
     assert check.problems == []
     return document.data, spec
 
@@ -137,15 +151,30 @@ def test_the_default_cl_is_recomputed_and_coefficients_redimensionalised_at_each
 
 
 def test_apply_point_replaces_the_other_form_and_leaves_its_input_alone():
-    condition = {"name": "c", "V": 100, "altitude": 0, "mass": {"m": 80.0, "A": 1.0},
-                 "coefficients": {"CD": 0.05}, "sweep": {}, "uncertainty": {}}  # fmt: skip
+    condition = {
+        "name": "c",
+        "V": 100,
+        "altitude": 0,
+        "mass": {"m": 80.0, "A": 1.0},
+        "coefficients": {"CD": 0.05},
+        "sweep": {},
+        "uncertainty": {},
+    }
     before = json.dumps(condition)
     point = apply_point(condition, ("rho", "mass.W", "coefficients.CLq"), np.array([0.002, 2500.0, 3.5]))
-    assert point == {"name": "c rho=0.002 mass.W=2500 coefficients.CLq=3.5", "V": 100, "rho": 0.002,
-                     "mass": {"W": 2500.0, "A": 1.0}, "coefficients": {"CD": 0.05, "CLq": 3.5}}  # fmt: skip
+    assert point == {
+        "name": "c rho=0.002 mass.W=2500 coefficients.CLq=3.5",
+        "V": 100,
+        "rho": 0.002,
+        "mass": {"W": 2500.0, "A": 1.0},
+        "coefficients": {"CD": 0.05, "CLq": 3.5},
+    }
     assert json.dumps(condition) == before
-    assert apply_point({"V": 1, "rho": 1}, ("altitude",), [10.0], base_name="x") == {"V": 1, "altitude": 10.0,
-                                                                                      "name": "x altitude=10"}
+    assert apply_point({"V": 1, "rho": 1}, ("altitude",), [10.0], base_name="x") == {
+        "V": 1,
+        "altitude": 10.0,
+        "name": "x altitude=10",
+    }
 
 
 def test_dimensional_derivatives_held_as_written_get_one_warning():
@@ -157,10 +186,19 @@ def test_dimensional_derivatives_held_as_written_get_one_warning():
 
 def test_merge_keys_give_the_same_conditions_as_written_out():
     """A shared block written once (YAML merge keys) loads as if copied into each condition."""
-    merged = HEAD + "  - &cruise\n    name: cruise\n    V: 176.0\n    rho: 0.002378\n    g: 32.2\n" + COEFFICIENTS + \
-        "  - <<: *cruise\n    name: slow\n    V: 120.0\n"  # fmt: skip
-    written = HEAD + "  - name: cruise\n    V: 176.0\n    rho: 0.002378\n    g: 32.2\n" + COEFFICIENTS + \
-        "  - name: slow\n    V: 120.0\n    rho: 0.002378\n    g: 32.2\n" + COEFFICIENTS  # fmt: skip
+    merged = (
+        HEAD
+        + "  - &cruise\n    name: cruise\n    V: 176.0\n    rho: 0.002378\n    g: 32.2\n"
+        + COEFFICIENTS
+        + "  - <<: *cruise\n    name: slow\n    V: 120.0\n"
+    )
+    written = (
+        HEAD
+        + "  - name: cruise\n    V: 176.0\n    rho: 0.002378\n    g: 32.2\n"
+        + COEFFICIENTS
+        + "  - name: slow\n    V: 120.0\n    rho: 0.002378\n    g: 32.2\n"
+        + COEFFICIENTS
+    )
     a, b = load_text(merged), load_text(written)
     assert [c.name for c in a.conditions] == ["cruise", "slow"]
     for ca, cb in zip(a.conditions, b.conditions, strict=True):

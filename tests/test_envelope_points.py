@@ -38,23 +38,68 @@ CONCISE = """    concise: {primed: true, Xu: -0.045, Xw: 0.036, Zu: -0.37, Zw: -
 """
 # (units, condition head, block, paths with (low, high) of the random rows)
 CASES = {
-    "coefficients, altitude": ("imperial", "    V: 176.0\n    altitude: 0\n    g: 32.2\n", COEFFICIENTS,
-                               {"V": (100, 300), "altitude": (0, 20000), "mass.W": (2000, 3000),
-                                "mass.E": (-50, 50), "coefficients.Cnb": (0.02, 0.12),
-                                "coefficients.CLa": (3.5, 5.5), "coefficients.CYp": (-0.1, 0.1),
-                                "coefficients.CLu": (-0.2, 0.2)}),
-    "coefficients, rho, level CL": ("SI", "    V: 60.0\n    rho: 1.2\n    gamma0: 3\n", COEFFICIENTS,
-                                    {"rho": (0.4, 1.3), "gamma0": (-10, 10), "g": (9.7, 9.9), "mass.m": (900, 1400),
-                                     "mass.B": (2000, 4000), "coefficients.Cmq": (-12, -8)}),
-    "coefficients, CL given": ("imperial", "    V: 176.0\n    rho: 0.002378\n    g: 32.2\n    CL: 0.41\n",
-                               COEFFICIENTS, {"CL": (0.2, 0.6), "V": (150, 200), "mass.W": (2000, 3000)}),
-    "derivatives, body axes": ("SI", "    V: 60.0\n    rho: 1.2\n    axes: body\n    alpha0: 2\n", DERIVATIVES,
-                               {"V": (40, 80), "alpha0": (-5, 8), "mass.A": (800, 1300), "derivatives.Nv": (100, 900),
-                                "derivatives.Xq": (-1, 1), "mass.W": (2000, 3000)}),
-    "concise, primed, sideslip forms": ("SI", "    V: 60.0\n    altitude: 1000\n", CONCISE,
-                                        {"V": (40, 80), "altitude": (0, 4000), "mass.C": (3000, 4000),
-                                         "mass.E": (-100, 100), "concise.Nbeta": (1, 8), "concise.Lp": (-10, -6),
-                                         "concise.Zwdot": (-0.1, 0.1), "mass.W": (2000, 3000)}),
+    "coefficients, altitude": (
+        "imperial",
+        "    V: 176.0\n    altitude: 0\n    g: 32.2\n",
+        COEFFICIENTS,
+        {
+            "V": (100, 300),
+            "altitude": (0, 20000),
+            "mass.W": (2000, 3000),
+            "mass.E": (-50, 50),
+            "coefficients.Cnb": (0.02, 0.12),
+            "coefficients.CLa": (3.5, 5.5),
+            "coefficients.CYp": (-0.1, 0.1),
+            "coefficients.CLu": (-0.2, 0.2),
+        },
+    ),
+    "coefficients, rho, level CL": (
+        "SI",
+        "    V: 60.0\n    rho: 1.2\n    gamma0: 3\n",
+        COEFFICIENTS,
+        {
+            "rho": (0.4, 1.3),
+            "gamma0": (-10, 10),
+            "g": (9.7, 9.9),
+            "mass.m": (900, 1400),
+            "mass.B": (2000, 4000),
+            "coefficients.Cmq": (-12, -8),
+        },
+    ),
+    "coefficients, CL given": (
+        "imperial",
+        "    V: 176.0\n    rho: 0.002378\n    g: 32.2\n    CL: 0.41\n",
+        COEFFICIENTS,
+        {"CL": (0.2, 0.6), "V": (150, 200), "mass.W": (2000, 3000)},
+    ),
+    "derivatives, body axes": (
+        "SI",
+        "    V: 60.0\n    rho: 1.2\n    axes: body\n    alpha0: 2\n",
+        DERIVATIVES,
+        {
+            "V": (40, 80),
+            "alpha0": (-5, 8),
+            "mass.A": (800, 1300),
+            "derivatives.Nv": (100, 900),
+            "derivatives.Xq": (-1, 1),
+            "mass.W": (2000, 3000),
+        },
+    ),
+    "concise, primed, sideslip forms": (
+        "SI",
+        "    V: 60.0\n    altitude: 1000\n",
+        CONCISE,
+        {
+            "V": (40, 80),
+            "altitude": (0, 4000),
+            "mass.C": (3000, 4000),
+            "mass.E": (-100, 100),
+            "concise.Nbeta": (1, 8),
+            "concise.Lp": (-10, -6),
+            "concise.Zwdot": (-0.1, 0.1),
+            "mass.W": (2000, 3000),
+        },
+    ),
 }
 
 
@@ -93,22 +138,24 @@ def test_builder_gives_the_loaders_stack_bit_for_bit(case):
     assert built is not None and built.valid.all() and not built.problems
     assert_same_stack(built.stack, reference_stack(condition, names, rows))
     for j, name in enumerate(names):  # and each path alone (the others at their nominal values)
-        one = build_points(condition, (name,), rows[:6, j:j + 1], "test.yaml")
-        assert_same_stack(one.stack, reference_stack(condition, (name,), rows[:6, j:j + 1]))
+        one = build_points(condition, (name,), rows[:6, j : j + 1], "test.yaml")
+        assert_same_stack(one.stack, reference_stack(condition, (name,), rows[:6, j : j + 1]))
 
 
 def test_invalid_rows_fall_back_to_the_loader_with_its_problem_text():
     units, head, block, paths = CASES["coefficients, altitude"]
     condition = condition_of(units, head, block, paths)
     names = ("V", "altitude", "mass.E", "mass.W")
-    rows = np.array([
-        [176.0, 0.0, 0.0, 2750.0],  # valid
-        [-5.0, 0.0, 0.0, 2750.0],  # V not positive
-        [176.0, 400000.0, 0.0, 2750.0],  # above the ISA table
-        [176.0, 0.0, 1923.4, 2750.0],  # A C - E^2 = 1048 * 3530 - 1923.4^2 < 0
-        [176.0, 0.0, 0.0, 1e-300],  # W: m = W/g makes m/(rho S c) underflow
-        [176.0, 5000.0, 10.0, 2500.0],  # valid
-    ])
+    rows = np.array(
+        [
+            [176.0, 0.0, 0.0, 2750.0],  # valid
+            [-5.0, 0.0, 0.0, 2750.0],  # V not positive
+            [176.0, 400000.0, 0.0, 2750.0],  # above the ISA table
+            [176.0, 0.0, 1923.4, 2750.0],  # A C - E^2 = 1048 * 3530 - 1923.4^2 < 0
+            [176.0, 0.0, 0.0, 1e-300],  # W: m = W/g makes m/(rho S c) underflow
+            [176.0, 5000.0, 10.0, 2500.0],  # valid
+        ]
+    )
     built = build_points(condition, names, rows, "test.yaml")
     assert built.valid.tolist() == [True, False, False, False, False, True]
     for i in np.flatnonzero(~built.valid):
@@ -122,20 +169,25 @@ def _records(monkeypatch, condition, options, vectorised: bool):
     if not vectorised:
         monkeypatch.setattr(run, "build_points", lambda *args: None)
     config = default_config()
-    result = run.evaluate_envelope("test.yaml", condition, config, Grading(required_level=config.required_level),
-                                   options)  # fmt: skip
+    result = run.evaluate_envelope(
+        "test.yaml", condition, config, Grading(required_level=config.required_level), options
+    )
     monkeypatch.undo()
     return result
 
 
 def test_envelope_run_through_the_builder_equals_the_run_point_by_point(monkeypatch):
     """Records (names, modes, checks with messages, levels, problems), P(pass), redraws and worst cases."""
-    text = HEAD.format(units="imperial") + "  - name: c\n    V: 176.0\n    altitude: 0\n    g: 32.2\n" \
-        + COEFFICIENTS + "    sweep:\n      mass.C: [1.0e-300, 3530]\n      V: [130, 260]\n" \
-        "      altitude: [0, 9000]\n" \
-        "    uncertainty:\n      samples: 300\n      seed: 3\n      coefficients.Cnb: {relative: 0.9}\n" \
-        "      coefficients.Clb: {sigma: 0.08, distribution: normal}\n" \
-        "      mass.E: {from: -1950, to: 1950}\n"  # fmt: skip
+    text = (
+        HEAD.format(units="imperial")
+        + "  - name: c\n    V: 176.0\n    altitude: 0\n    g: 32.2\n"
+        + COEFFICIENTS
+        + "    sweep:\n      mass.C: [1.0e-300, 3530]\n      V: [130, 260]\n"
+        "      altitude: [0, 9000]\n"
+        "    uncertainty:\n      samples: 300\n      seed: 3\n      coefficients.Cnb: {relative: 0.9}\n"
+        "      coefficients.Clb: {sigma: 0.08, distribution: normal}\n"
+        "      mass.E: {from: -1950, to: 1950}\n"
+    )
     condition = load_text(text, "test.yaml").conditions[0]
     options = run.EnvelopeOptions(worst_case=True)
     new = _records(monkeypatch, condition, options, vectorised=True)

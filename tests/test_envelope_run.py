@@ -37,15 +37,20 @@ def report(run_cli, *args) -> tuple[int, dict]:
 def test_every_grid_point_equals_the_condition_written_by_hand_through_the_command(run_cli, tmp_path):
     """Each point record of the command's JSON has the roots, name and verdicts of the same condition written
     out by hand (tests/test_envelope_grid.by_hand) and checked by the command as its own file."""
-    swept = HEAD + "  - name: cruise\n    V: 176.0\n    altitude: 0\n    g: 32.2\n" + COEFFICIENTS + \
-        "    sweep:\n      V: [150, 200]\n      altitude: [0, 5000]\n      mass.W: [2400]\n"  # fmt: skip
+    swept = (
+        HEAD
+        + "  - name: cruise\n    V: 176.0\n    altitude: 0\n    g: 32.2\n"
+        + COEFFICIENTS
+        + "    sweep:\n      V: [150, 200]\n      altitude: [0, 5000]\n      mass.W: [2400]\n"
+    )
     code, doc = report(run_cli, write(tmp_path, "swept.yaml", swept))
     assert code == 0
     condition = doc["files"][0]["conditions"][0]
     assert condition["sweep"] == {"V": [150.0, 200.0], "altitude": [0.0, 5000.0], "mass.W": [2400.0]}
     points = condition["points"]
-    assert [p["values"] for p in points] == [{"V": V, "altitude": h, "mass.W": 2400.0}
-                                             for V in (150.0, 200.0) for h in (0.0, 5000.0)]  # fmt: skip
+    assert [p["values"] for p in points] == [
+        {"V": V, "altitude": h, "mass.W": 2400.0} for V in (150.0, 200.0) for h in (0.0, 5000.0)
+    ]
     for i, point in enumerate(points):
         V, h = point["values"]["V"], point["values"]["altitude"]
         name = f"cruise V={V:g} altitude={h:g} mass.W=2400"
@@ -56,8 +61,7 @@ def test_every_grid_point_equals_the_condition_written_by_hand_through_the_comma
         for mode, record in point["modes"].items():
             assert record["eigenvalues"] == expected["modes"][mode]["exact"]["eigenvalues"], mode
             assert record["identification"] == expected["modes"][mode]["identification"]
-        assert point["checks"] == [{k: c[k] for k in ("rule", "passed", "value", "margin")}
-                                   for c in expected["checks"]]  # fmt: skip
+        assert point["checks"] == [{k: c[k] for k in ("rule", "passed", "value", "margin")} for c in expected["checks"]]
 
 
 def test_a_sweep_that_fails_at_one_point_exits_1_and_names_the_point(run_cli, tmp_path):
@@ -100,6 +104,7 @@ def test_a_point_that_is_not_a_valid_condition_fails_with_its_problem(run_cli, t
 def spiral_boundary() -> float:
     """Clb at which the Navion's spiral doubles in exactly 20 s (margin ln2/20 - lambda = 0), by bisection on
     the exact 4x4 roots; more negative Clb (more dihedral effect) passes."""
+
     def margin(clb):
         return LN2 / 20 - spiral_roots(np.array([0.0701]), np.array([clb]))[0]
 
@@ -112,8 +117,10 @@ def spiral_boundary() -> float:
 
 
 def uniform_clb(samples: int) -> str:
-    return NAVION + f"    uncertainty:\n      samples: {samples}\n      seed: 3\n" \
-                    "      coefficients.Clb: {from: -0.04, to: 0.0}\n"  # fmt: skip
+    return (
+        NAVION + f"    uncertainty:\n      samples: {samples}\n      seed: 3\n"
+        "      coefficients.Clb: {from: -0.04, to: 0.0}\n"
+    )
 
 
 def check_probability(run_cli, tmp_path, samples: int, tolerance: float) -> None:
@@ -212,8 +219,11 @@ def test_no_progress_output_when_stderr_is_not_a_terminal(run_cli, tmp_path):
     """300 grid points is a long run (report.progress.LONG_RUN), but the test's stderr is not a terminal."""
     from stabcheck.report.progress import LONG_RUN, ProgressBar, wanted
 
-    path = write(tmp_path, "long.yaml", NAVION.replace("    CL: 0.41\n", "") +
-                 "    sweep:\n      V: {from: 150, to: 200, steps: 300}\n")  # fmt: skip
+    path = write(
+        tmp_path,
+        "long.yaml",
+        NAVION.replace("    CL: 0.41\n", "") + "    sweep:\n      V: {from: 150, to: 200, steps: 300}\n",
+    )
     assert LONG_RUN <= 300
     result = run_cli("--format", "csv", path)
     assert result.exit_code == 0 and result.stderr == ""

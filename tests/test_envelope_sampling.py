@@ -16,12 +16,16 @@ from stabcheck.io.aircraft_file import load_text
 from stabcheck.physics.analysis import analyse
 from stabcheck.rules import run_profile
 
-SPEC = UncertaintySpec(samples=20_000, seed=3, parameters=(
-    Parameter("coefficients.Cnb", "uniform", relative=0.2),
-    Parameter("coefficients.Clb", "normal", relative=0.8),
-    Parameter("coefficients.Cmq", "uniform", low=-12.0, high=-8.0),
-    Parameter("derivatives.Nv", "normal", sigma=2.0e4),
-))  # fmt: skip
+SPEC = UncertaintySpec(
+    samples=20_000,
+    seed=3,
+    parameters=(
+        Parameter("coefficients.Cnb", "uniform", relative=0.2),
+        Parameter("coefficients.Clb", "normal", relative=0.8),
+        Parameter("coefficients.Cmq", "uniform", low=-12.0, high=-8.0),
+        Parameter("derivatives.Nv", "normal", sigma=2.0e4),
+    ),
+)
 NOMINAL = {"coefficients.Cnb": 0.0701, "coefficients.Clb": -0.074, "coefficients.Cmq": -9.96, "derivatives.Nv": 2.1e5}
 
 

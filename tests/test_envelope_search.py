@@ -38,8 +38,9 @@ def test_a_linear_margin_is_least_at_the_corner_its_signs_point_to():
 def test_the_search_finds_a_thin_failing_corner_that_sampling_misses():
     """margin = 1.95 - x1 - x2 on [0, 1]^2 fails only in the corner triangle x1 + x2 > 1.95, of area
     0.05^2 / 2 = 0.00125: 100 samples miss it with probability 0.99875^100 = 0.88 (this seed does)."""
-    spec = UncertaintySpec(100, 0, (Parameter("a", "uniform", low=0.0, high=1.0),
-                                    Parameter("b", "uniform", low=0.0, high=1.0)))  # fmt: skip
+    spec = UncertaintySpec(
+        100, 0, (Parameter("a", "uniform", low=0.0, high=1.0), Parameter("b", "uniform", low=0.0, high=1.0))
+    )
     samples, _ = draw(spec, {})
     x = np.column_stack([samples["a"], samples["b"]])
     sampled = 1.95 - x.sum(axis=1)
@@ -62,13 +63,17 @@ def test_a_non_finite_margin_is_an_error_not_a_silent_pass():
 
 
 def test_search_bounds_uniform_range_and_normal_three_sigma_clipped_at_the_sign():
-    spec = UncertaintySpec(10, 0, (
-        Parameter("coefficients.Cnb", "uniform", relative=0.2),
-        Parameter("coefficients.Clb", "normal", relative=0.5),
-        Parameter("coefficients.Cmq", "uniform", low=-12.0, high=-8.0),
-        Parameter("derivatives.Nv", "normal", sigma=1.0e5),
-        Parameter("V", "normal", sigma=100.0),
-    ))  # fmt: skip
+    spec = UncertaintySpec(
+        10,
+        0,
+        (
+            Parameter("coefficients.Cnb", "uniform", relative=0.2),
+            Parameter("coefficients.Clb", "normal", relative=0.5),
+            Parameter("coefficients.Cmq", "uniform", low=-12.0, high=-8.0),
+            Parameter("derivatives.Nv", "normal", sigma=1.0e5),
+            Parameter("V", "normal", sigma=100.0),
+        ),
+    )
     nominal = {"coefficients.Cnb": 0.07, "coefficients.Clb": -0.074, "derivatives.Nv": 2.0e5, "V": 176.0}
     bounds = search_bounds(spec, nominal)
     assert bounds[0] == pytest.approx((0.056, 0.084))

@@ -23,8 +23,10 @@ def _random_matrices(n: int, seed: int):
     m, A, B, C = (rng.uniform(100, 1e4, n) for _ in range(4))
     E = rng.uniform(-0.5, 0.5, n) * np.sqrt(A * C)
     U0, W0, theta0, g = rng.uniform(50, 250, n), rng.uniform(-20, 20, n), rng.uniform(-0.3, 0.3, n), 9.81
-    return (equations.longitudinal_matrices(lon, m, B, U0, W0, theta0, g),
-            equations.lateral_matrices(lat, m, A, C, E, U0, W0, theta0, g))  # fmt: skip
+    return (
+        equations.longitudinal_matrices(lon, m, B, U0, W0, theta0, g),
+        equations.lateral_matrices(lat, m, A, C, E, U0, W0, theta0, g),
+    )
 
 
 @pytest.mark.parametrize("motion", [0, 1])
@@ -69,8 +71,11 @@ def test_a_singular_block_raises_as_lapack_does_and_a_row_alone_as_it_does():
             equations.state_matrix(given, stiffness[: len(given)] if given.ndim == 3 else stiffness[2])
         assert str(got.value) == str(expected.value)
     others = [0, 1, 3]
-    np.testing.assert_allclose(equations.state_matrix(mass[others], stiffness[others]),
-                               np.linalg.solve(mass[others], stiffness[others]), rtol=1e-12)  # fmt: skip
+    np.testing.assert_allclose(
+        equations.state_matrix(mass[others], stiffness[others]),
+        np.linalg.solve(mass[others], stiffness[others]),
+        rtol=1e-12,
+    )
 
 
 def test_a_near_singular_block_is_solved_by_lapack():

@@ -89,8 +89,10 @@ def test_python_source_is_valid_and_names_every_system(run_cli):
     assert "('sea level 176 ft/s', 'longitudinal')" in source and "('sea level 176 ft/s', 'lateral')" in source
 
 
-@pytest.mark.skipif(importlib.util.find_spec("control") is None,
-                    reason="python-control is not installed (stabcheck does not depend on it)")
+@pytest.mark.skipif(
+    importlib.util.find_spec("control") is None,
+    reason="python-control is not installed (stabcheck does not depend on it)",
+)
 def test_python_source_builds_control_ss_with_the_reported_poles(run_cli):
     import control
 

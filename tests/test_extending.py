@@ -22,8 +22,15 @@ from tests.conftest import ROOT
 NAVION = ROOT / "aircraft" / "navion.yaml"
 # The Navion's phugoid period is 2π/0.213 = 29.5 s (Nelson 1998, example 4.3: λ = −0.0171 ± 0.213j): a 60 s
 # limit fails, a 10 s limit passes.
-RULE = Rule("phugoid-period", PHUGOID, "s", "a newcomer's rule", "damped phugoid period ≥ limit", damped_period,
-            damped_period_message)
+RULE = Rule(
+    "phugoid-period",
+    PHUGOID,
+    "s",
+    "a newcomer's rule",
+    "damped phugoid period ≥ limit",
+    damped_period,
+    damped_period_message,
+)
 
 
 @pytest.fixture

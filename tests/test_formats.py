@@ -85,7 +85,7 @@ def test_junit_has_a_case_per_rule_per_condition_and_an_error_per_bad_file(run_c
 
 def test_junit_skips_rules_of_an_absent_motion(run_cli, tmp_path):
     text = B747.read_text()
-    lateral = text[text.index("      Yv:"):]
+    lateral = text[text.index("      Yv:") :]
     path = tmp_path / "longitudinal-only.yaml"
     path.write_text(text.replace(lateral, ""))
     root = ET.fromstring(run_cli("--format", "junit", path).stdout)

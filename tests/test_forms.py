@@ -11,8 +11,21 @@ from stabcheck.io.aircraft_file import load_file
 from stabcheck.physics.analysis import analyse
 from tests.conftest import DATA, REFERENCE
 
-NAVION = {"CD": 0.05, "CLa": 4.44, "CDa": 0.33, "Cma": -0.683, "Cmadot": -4.36, "Cmq": -9.96, "CYb": -0.564,
-          "Clb": -0.074, "Cnb": 0.0701, "Clp": -0.410, "Cnp": -0.0575, "Clr": 0.107, "Cnr": -0.125}  # fmt: skip
+NAVION = {
+    "CD": 0.05,
+    "CLa": 4.44,
+    "CDa": 0.33,
+    "Cma": -0.683,
+    "Cmadot": -4.36,
+    "Cmq": -9.96,
+    "CYb": -0.564,
+    "Clb": -0.074,
+    "Cnb": 0.0701,
+    "Clp": -0.410,
+    "Cnp": -0.0575,
+    "Clr": 0.107,
+    "Cnr": -0.125,
+}
 
 
 def test_coefficients_longitudinal_by_hand():
@@ -23,8 +36,17 @@ def test_coefficients_longitudinal_by_hand():
     Mq = k c^2 Cmq = 19.252*32.49*(-9.96) = -6230.0; Mwdot = rho S c^2 Cmadot/4 = 0.002378*184*32.49*(-4.36)/4
        = -15.496"""
     d = forms.coefficients_longitudinal(NAVION, 0.002378, 176.0, 184.0, 5.7, 0.41)
-    hand = {"Xu": -3.8505, "Xw": 3.0804, "Zu": -31.574, "Zw": -172.89, "Mw": -149.90, "Mq": -6230.0,
-            "Mwdot": -15.496, "Zq": 0.0, "Mu": 0.0}  # fmt: skip
+    hand = {
+        "Xu": -3.8505,
+        "Xw": 3.0804,
+        "Zu": -31.574,
+        "Zw": -172.89,
+        "Mw": -149.90,
+        "Mq": -6230.0,
+        "Mwdot": -15.496,
+        "Zq": 0.0,
+        "Mu": 0.0,
+    }
     for key, value in hand.items():
         assert d[key] == pytest.approx(value, rel=2e-4, abs=1e-12), key
 
@@ -55,8 +77,15 @@ def test_concise_primed_by_hand():
     A = 12 700, C = 32 001, E = 480 slug ft^2.
     Lv' = -5.49/228 = -0.024079, Nv' = 0.667/228 = 0.0029254
     Lv = A Lv' - E Nv' = -305.80 - 1.404 = -307.21; Nv = C Nv' - E Lv' = 93.616 + 11.558 = 105.17"""
-    d = forms.concise_lateral({"Yv": -0.125, "Lbeta": -5.49, "Nbeta": 0.667, "Lp": -2.03, "Lr": 0.641,
-                               "Np": -0.116, "Nr": -0.207}, 366.75, 12700.0, 32001.0, 480.0, 228.0, True)  # fmt: skip
+    d = forms.concise_lateral(
+        {"Yv": -0.125, "Lbeta": -5.49, "Nbeta": 0.667, "Lp": -2.03, "Lr": 0.641, "Np": -0.116, "Nr": -0.207},
+        366.75,
+        12700.0,
+        32001.0,
+        480.0,
+        228.0,
+        True,
+    )
     assert d["Lv"] == pytest.approx(-307.21, rel=2e-4)
     assert d["Nv"] == pytest.approx(105.17, rel=2e-4)
     assert d["Yv"] == pytest.approx(-0.125 * 366.75)
@@ -86,10 +115,13 @@ def _roots(path):
     return np.sort_complex(np.array(analysis.longitudinal.roots + analysis.lateral.roots))
 
 
-@pytest.mark.parametrize("family, files", [
-    ("Navion", ["reference/navion-nelson.yaml", "navion-derivatives.yaml", "navion-concise.yaml"]),
-    ("NT-33A", ["reference/nt33a-approach.yaml", "nt33a-derivatives.yaml", "nt33a-concise-unprimed.yaml"]),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "family, files",
+    [
+        ("Navion", ["reference/navion-nelson.yaml", "navion-derivatives.yaml", "navion-concise.yaml"]),
+        ("NT-33A", ["reference/nt33a-approach.yaml", "nt33a-derivatives.yaml", "nt33a-concise-unprimed.yaml"]),
+    ],
+)
 def test_one_aircraft_in_every_form_gives_the_same_modes(family, files):
     """The files in tests/data were converted from the reference case and written to 7 figures."""
     reference = _roots(DATA / files[0])

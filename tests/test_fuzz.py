@@ -29,8 +29,13 @@ OPTIONAL = {"source", "units", "class", "name", "axes", "gamma0", "CL", "g", "E"
 for (_lr, lon_opt), (_tr, lat_opt), _other in vocabulary.BLOCK_KEYS.values():
     OPTIONAL.update(lon_opt + lat_opt)
 SETTINGS = settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-GARBAGE = st.one_of(st.booleans(), st.none(), st.text(max_size=8), st.lists(st.integers(), max_size=2),
-                    st.dictionaries(st.sampled_from(["x", "V"]), st.integers(), max_size=1))  # fmt: skip
+GARBAGE = st.one_of(
+    st.booleans(),
+    st.none(),
+    st.text(max_size=8),
+    st.lists(st.integers(), max_size=2),
+    st.dictionaries(st.sampled_from(["x", "V"]), st.integers(), max_size=1),
+)
 
 
 def paths(data, prefix=()):
@@ -84,8 +89,12 @@ def test_change_a_number_to_another_type(run_cli, tmp_path, index, choice, garba
 
 
 @SETTINGS
-@given(index=st.sampled_from(range(len(FILES))), choice=st.randoms(use_true_random=False),
-       key=st.text(min_size=1, max_size=10), value=GARBAGE)  # fmt: skip
+@given(
+    index=st.sampled_from(range(len(FILES))),
+    choice=st.randoms(use_true_random=False),
+    key=st.text(min_size=1, max_size=10),
+    value=GARBAGE,
+)
 def test_insert_an_unknown_key(run_cli, tmp_path, index, choice, key, value):
     data = load(TEXTS[index]).data
     mappings = [()] + [p for p in paths(data) if isinstance(get(data, p), dict)]

@@ -17,8 +17,15 @@ ENV = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
 
 
 def stabcheck(*args, **kwargs) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "stabcheck", *map(str, args)], capture_output=True, text=True,
-                          timeout=60, check=False, env=ENV, **kwargs)  # fmt: skip
+    return subprocess.run(
+        [sys.executable, "-m", "stabcheck", *map(str, args)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+        env=ENV,
+        **kwargs,
+    )
 
 
 def test_a_walk_error_exits_2_naming_the_path(run_cli, tmp_path):
@@ -56,9 +63,19 @@ def test_stdin_dash_reads_one_file_reported_as_stdin():
 
 
 def test_nothing_checked_exits_2(run_cli, tmp_path):
-    rules = ", ".join(f"{r}: false" for r in ("phugoid-stable", "short-period-stable", "short-period-period",
-                                              "dutch-roll-not-divergent", "dutch-roll-period", "roll-damping",
-                                              "roll-subsidence-stable", "spiral-time-to-double"))  # fmt: skip
+    rules = ", ".join(
+        f"{r}: false"
+        for r in (
+            "phugoid-stable",
+            "short-period-stable",
+            "short-period-period",
+            "dutch-roll-not-divergent",
+            "dutch-roll-period",
+            "roll-damping",
+            "roll-subsidence-stable",
+            "spiral-time-to-double",
+        )
+    )
     (tmp_path / "stabcheck.yaml").write_text(f"rules: {{{rules}}}\n")
     (tmp_path / "a.yaml").write_text(B747.read_text())
     result = run_cli(tmp_path / "a.yaml")
@@ -68,16 +85,28 @@ def test_nothing_checked_exits_2(run_cli, tmp_path):
 
 def test_closing_the_pipe_early_exits_141_quietly():
     files = [B747] * 200
-    pipeline = subprocess.run(f"{sys.executable} -m stabcheck {' '.join(map(str, files))} | head -1; "
-                              "echo ${PIPESTATUS[0]} >&2", shell=True, executable="/bin/bash", capture_output=True,
-                              text=True, timeout=120, check=False, env=ENV)  # fmt: skip
+    pipeline = subprocess.run(
+        f"{sys.executable} -m stabcheck {' '.join(map(str, files))} | head -1; echo ${{PIPESTATUS[0]}} >&2",
+        shell=True,
+        executable="/bin/bash",
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+        env=ENV,
+    )
     assert pipeline.stderr.strip().splitlines()[-1] == "141"
     assert "Traceback" not in pipeline.stderr and "BrokenPipe" not in pipeline.stderr
 
 
 def test_ctrl_c_exits_130():
-    process = subprocess.Popen([sys.executable, "-m", "stabcheck", *[str(B747)] * 2000], env=ENV,
-                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)  # fmt: skip
+    process = subprocess.Popen(
+        [sys.executable, "-m", "stabcheck", *[str(B747)] * 2000],
+        env=ENV,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     time.sleep(1.5)
     process.send_signal(signal.SIGINT)
     _out, err = process.communicate(timeout=60)

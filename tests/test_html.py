@@ -108,25 +108,44 @@ def find_browser() -> str | None:
 
 
 BROWSER = find_browser()
-FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-         "--disable-background-networking", "--disable-component-update", "--disable-sync"]  # fmt: skip
+FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 
 
-@pytest.mark.skipif(BROWSER is None, reason="no Chromium found (/usr/bin/chromium or chromium on PATH): "
-                                            "the HTML report was not rendered in a browser")  # fmt: skip
+@pytest.mark.skipif(
+    BROWSER is None,
+    reason="no Chromium found (/usr/bin/chromium or chromium on PATH): the HTML report was not rendered in a browser",
+)
 def test_renders_in_headless_chromium(tmp_path):
     page_path = tmp_path / "report.html"
     page_path.write_text(figures_for(report_json()), "utf-8")
     profile = tmp_path / "profile"
     url = page_path.as_uri()
-    dom = subprocess.run([BROWSER, *FLAGS, f"--user-data-dir={profile}", "--dump-dom", url], capture_output=True,
-                         text=True, timeout=120, check=True).stdout  # fmt: skip
+    dom = subprocess.run(
+        [BROWSER, *FLAGS, f"--user-data-dir={profile}", "--dump-dom", url],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=True,
+    ).stdout
     page = Page()
     page.feed(dom)
     data = report_json()
     assert len(page.rows) == sum(len(c["checks"]) for f in data["files"] for c in f["conditions"])
     assert page.svgs == sum(len(f["conditions"]) for f in data["files"])
     shot = tmp_path / "shot.png"
-    subprocess.run([BROWSER, *FLAGS, f"--user-data-dir={profile}", f"--screenshot={shot}", "--window-size=1200,1600",
-                    url], capture_output=True, timeout=120, check=True)  # fmt: skip
+    subprocess.run(
+        [BROWSER, *FLAGS, f"--user-data-dir={profile}", f"--screenshot={shot}", "--window-size=1200,1600", url],
+        capture_output=True,
+        timeout=120,
+        check=True,
+    )
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 10_000

@@ -80,20 +80,28 @@ def test_html_report_to_stdout_and_exit_codes(run_cli, tmp_path):
     assert "could not be checked" in result.stdout and result.stdout.count("<svg") == 1
 
 
-@pytest.mark.skipif(BROWSER is None, reason="no Chromium found (/usr/bin/chromium or chromium on PATH; .ci/run "
-                                            "installs Debian's chromium where apt-get can): the HTML report written by "
-                                            "the command was not rendered in a browser")  # fmt: skip
+@pytest.mark.skipif(
+    BROWSER is None,
+    reason="no Chromium found (/usr/bin/chromium or chromium on PATH; .ci/run "
+    "installs Debian's chromium where apt-get can): the HTML report written by "
+    "the command was not rendered in a browser",
+)
 def test_html_report_from_the_command_renders_in_headless_chromium(run_cli, tmp_path):
     out = tmp_path / "report.html"
     assert run_cli("--format", "html", "-o", out, NAVION, FAILING).exit_code == 1
     profile = f"--user-data-dir={tmp_path / 'profile'}"
-    dom = subprocess.run([BROWSER, *FLAGS, profile, "--dump-dom", out.as_uri()], capture_output=True, text=True,
-                         timeout=120, check=True).stdout  # fmt: skip
+    dom = subprocess.run(
+        [BROWSER, *FLAGS, profile, "--dump-dom", out.as_uri()], capture_output=True, text=True, timeout=120, check=True
+    ).stdout
     page = Page()
     page.feed(dom)
     assert sorted(r["rule"] for r in page.rows) == sorted(rule for rule, _ in expected_checks(NAVION, FAILING))
     assert page.svgs == 2 and not page.external
     shot = tmp_path / "shot.png"
-    subprocess.run([BROWSER, *FLAGS, profile, f"--screenshot={shot}", "--window-size=1200,1600", out.as_uri()],
-                   capture_output=True, timeout=120, check=True)  # fmt: skip
+    subprocess.run(
+        [BROWSER, *FLAGS, profile, f"--screenshot={shot}", "--window-size=1200,1600", out.as_uri()],
+        capture_output=True,
+        timeout=120,
+        check=True,
+    )
     assert shot.read_bytes()[:8] == MAGIC[".png"] and shot.stat().st_size > 10_000

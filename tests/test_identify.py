@@ -63,12 +63,15 @@ def pattern(roots) -> tuple:
 
 def followed(previous_roots, roots) -> tuple:
     """For each root, the index of the previous step's root it continues (least total distance)."""
-    return min(itertools.permutations(range(4)),
-               key=lambda order: sum(abs(roots[i] - previous_roots[order[i]]) for i in range(4)))  # fmt: skip
+    return min(
+        itertools.permutations(range(4)),
+        key=lambda order: sum(abs(roots[i] - previous_roots[order[i]]) for i in range(4)),
+    )
 
 
-PATTERN_FILES = nonempty(sorted(p for p in PATTERNS.glob("*.yaml") if not p.name.endswith(".expected.yaml")),
-                         "pattern files")
+PATTERN_FILES = nonempty(
+    sorted(p for p in PATTERNS.glob("*.yaml") if not p.name.endswith(".expected.yaml")), "pattern files"
+)
 
 
 @pytest.mark.parametrize("path", PATTERN_FILES, ids=lambda p: p.stem)
@@ -111,7 +114,8 @@ def test_labels_change_only_where_the_root_pattern_changes(key, values, motion):
         accounted_once(analysis, motion)
         result = analysis.longitudinal if motion == "longitudinal" else analysis.lateral
         doubtful = bool(result.unidentified) or any(
-            m.ambiguous for n, m in analysis.modes.items() if (n in LONGITUDINAL) == (motion == "longitudinal"))
+            m.ambiguous for n, m in analysis.modes.items() if (n in LONGITUDINAL) == (motion == "longitudinal")
+        )
         current = (pattern(result.roots), result.roots, labels(analysis, motion), doubtful)
         if previous is not None and previous[0] == current[0] and not (previous[3] or current[3]):
             order = followed(previous[1], current[1])
@@ -137,10 +141,17 @@ def test_generated_aircraft_roots_named_once_and_in_content_order():
     rng = np.random.default_rng(8785)
     for _ in range(60):
         draw = {
-            "Cma": rng.uniform(-1.5, 0.1), "Cmq": rng.uniform(-40, -2), "Cmadot": rng.uniform(-10, 0),
-            "CLa": rng.uniform(3, 6), "CYb": rng.uniform(-1.2, -0.2), "Clb": rng.uniform(-0.2, 0.02),
-            "Cnb": rng.uniform(-0.02, 0.2), "Clp": rng.uniform(-0.8, -0.05), "Cnr": rng.uniform(-0.5, -0.02),
-            "Clr": rng.uniform(0, 0.3), "Cnp": rng.uniform(-0.1, 0.02),
+            "Cma": rng.uniform(-1.5, 0.1),
+            "Cmq": rng.uniform(-40, -2),
+            "Cmadot": rng.uniform(-10, 0),
+            "CLa": rng.uniform(3, 6),
+            "CYb": rng.uniform(-1.2, -0.2),
+            "Clb": rng.uniform(-0.2, 0.02),
+            "Cnb": rng.uniform(-0.02, 0.2),
+            "Clp": rng.uniform(-0.8, -0.05),
+            "Cnr": rng.uniform(-0.5, -0.02),
+            "Clr": rng.uniform(0, 0.3),
+            "Cnp": rng.uniform(-0.1, 0.02),
         }
         analysis = navion(**{k: round(v, 5) for k, v in draw.items()})
         scaling = (("longitudinal", longitudinal_scales(176.0, 5.7)), ("lateral", lateral_scales(176.0, 33.4)))
@@ -190,15 +201,34 @@ def test_mode_codes_index_the_vocabulary_names_in_their_fixed_order():
     from stabcheck import vocabulary
     from stabcheck.physics import mode_codes
 
-    assert MODE_NAMES == ("phugoid", "short_period", "third_oscillatory", "dutch_roll", "roll_subsidence", "spiral",
-                          "roll_spiral")  # fmt: skip
-    for code, name in ((mode_codes.PHUGOID, vocabulary.PHUGOID), (mode_codes.SHORT_PERIOD, vocabulary.SHORT_PERIOD),
-                       (mode_codes.THIRD_OSCILLATORY, vocabulary.THIRD_OSCILLATORY),
-                       (mode_codes.DUTCH_ROLL, vocabulary.DUTCH_ROLL),
-                       (mode_codes.ROLL_SUBSIDENCE, vocabulary.ROLL_SUBSIDENCE), (mode_codes.SPIRAL, vocabulary.SPIRAL),
-                       (mode_codes.ROLL_SPIRAL, vocabulary.ROLL_SPIRAL)):  # fmt: skip
+    assert MODE_NAMES == (
+        "phugoid",
+        "short_period",
+        "third_oscillatory",
+        "dutch_roll",
+        "roll_subsidence",
+        "spiral",
+        "roll_spiral",
+    )
+    for code, name in (
+        (mode_codes.PHUGOID, vocabulary.PHUGOID),
+        (mode_codes.SHORT_PERIOD, vocabulary.SHORT_PERIOD),
+        (mode_codes.THIRD_OSCILLATORY, vocabulary.THIRD_OSCILLATORY),
+        (mode_codes.DUTCH_ROLL, vocabulary.DUTCH_ROLL),
+        (mode_codes.ROLL_SUBSIDENCE, vocabulary.ROLL_SUBSIDENCE),
+        (mode_codes.SPIRAL, vocabulary.SPIRAL),
+        (mode_codes.ROLL_SPIRAL, vocabulary.ROLL_SPIRAL),
+    ):
         assert MODE_NAMES[code] == name
     assert set(MODE_NAMES) == set(vocabulary.ALL_MODE_NAMES)
-    assert mode_codes.WORDS == ("normal", "split", "overdamped", "third-oscillatory", "divergent", "roll-spiral",
-                                "near-repeated", "unidentified")  # fmt: skip
+    assert mode_codes.WORDS == (
+        "normal",
+        "split",
+        "overdamped",
+        "third-oscillatory",
+        "divergent",
+        "roll-spiral",
+        "near-repeated",
+        "unidentified",
+    )
     assert mode_codes.WORDS[mode_codes.NEAR_REPEATED_WORD] == "near-repeated"

@@ -39,7 +39,7 @@ def cell_variation(grid, z, x, y):
     """max - min of z over the grid cell holding (x, y): the field's change across one cell."""
     i = min(max(np.searchsorted(grid.x, x) - 1, 0), len(grid.x) - 2)
     j = min(max(np.searchsorted(grid.y, y) - 1, 0), len(grid.y) - 2)
-    corners = z[j:j + 2, i:i + 2]
+    corners = z[j : j + 2, i : i + 2]
     return float(np.nanmax(corners) - np.nanmin(corners))
 
 
@@ -142,8 +142,9 @@ def hand_written(tmp_path, cnb: float, clb: float, altitude: float | None = None
     return json_report.json_report(engine.check_paths([str(path)]))["files"][0]["conditions"][0]
 
 
-@pytest.mark.parametrize("cnb, clb, altitude", [(0.0701, -0.074, None), (0.15, -0.02, None), (0.03, -0.25, 6000.0),
-                                                (-0.01, -0.105, None)])  # fmt: skip
+@pytest.mark.parametrize(
+    "cnb, clb, altitude", [(0.0701, -0.074, None), (0.15, -0.02, None), (0.03, -0.25, 6000.0), (-0.01, -0.105, None)]
+)
 def test_the_stacked_evaluator_is_the_engine_on_the_condition_written_by_hand(tmp_path, cnb, clb, altitude):
     """Each grid row is the coefficients block with Cnb, Clb replaced, made dimensional as the loader does
     (at the altitude's density): its Dutch-roll and spiral real parts are the engine's for that file, to

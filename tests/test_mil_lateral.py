@@ -17,21 +17,41 @@ LN2 = math.log(2)
 
 # Table VII: maximum tau_R [s] at Levels 1, 2, 3.
 TABLE_VII = {
-    "A": {"I": (1.0, 1.4, 10), "IV": (1.0, 1.4, 10),
-          "II-L": (1.4, 3.0, 10), "II-C": (1.4, 3.0, 10), "III": (1.4, 3.0, 10)},
+    "A": {
+        "I": (1.0, 1.4, 10),
+        "IV": (1.0, 1.4, 10),
+        "II-L": (1.4, 3.0, 10),
+        "II-C": (1.4, 3.0, 10),
+        "III": (1.4, 3.0, 10),
+    },
     "B": dict.fromkeys(CLASSES, (1.4, 3.0, 10)),
-    "C": {"I": (1.0, 1.4, 10), "II-C": (1.0, 1.4, 10), "IV": (1.0, 1.4, 10),
-          "II-L": (1.4, 3.0, 10), "III": (1.4, 3.0, 10)},
+    "C": {
+        "I": (1.0, 1.4, 10),
+        "II-C": (1.0, 1.4, 10),
+        "IV": (1.0, 1.4, 10),
+        "II-L": (1.4, 3.0, 10),
+        "III": (1.4, 3.0, 10),
+    },
 }
 # Table VIII: minimum time to double [s].
 TABLE_VIII = {"A": (12, 8, 4), "B": (20, 8, 4), "C": (12, 8, 4)}
 # Table VI Level 1: (zeta_d, zeta_d omega_nd [rad/s], omega_nd [rad/s]); Levels 2 and 3 are the same for all.
 TABLE_VI_L1 = {
-    "A": {"I": (0.19, 0.35, 1.0), "IV": (0.19, 0.35, 1.0), "II-L": (0.19, 0.35, 0.4), "II-C": (0.19, 0.35, 0.4),
-          "III": (0.19, 0.35, 0.4)},
+    "A": {
+        "I": (0.19, 0.35, 1.0),
+        "IV": (0.19, 0.35, 1.0),
+        "II-L": (0.19, 0.35, 0.4),
+        "II-C": (0.19, 0.35, 0.4),
+        "III": (0.19, 0.35, 0.4),
+    },
     "B": dict.fromkeys(CLASSES, (0.08, 0.15, 0.4)),
-    "C": {"I": (0.08, 0.15, 1.0), "II-C": (0.08, 0.15, 1.0), "IV": (0.08, 0.15, 1.0), "II-L": (0.08, 0.10, 0.4),
-          "III": (0.08, 0.10, 0.4)},
+    "C": {
+        "I": (0.08, 0.15, 1.0),
+        "II-C": (0.08, 0.15, 1.0),
+        "IV": (0.08, 0.15, 1.0),
+        "II-L": (0.08, 0.10, 0.4),
+        "III": (0.08, 0.10, 0.4),
+    },
 }
 TABLE_VI_L2 = (0.02, 0.05, 0.4)
 TABLE_VI_L3 = (0.0, 0.0, 0.4)
@@ -39,15 +59,17 @@ TABLE_VI_L3 = (0.0, 0.0, 0.4)
 
 def cells(table):
     for category, row in table.items():
-        for aircraft_class, limits in (row.items() if isinstance(row, dict) else [(c, row) for c in CLASSES]):
+        for aircraft_class, limits in row.items() if isinstance(row, dict) else [(c, row) for c in CLASSES]:
             yield category, aircraft_class, limits
 
 
 @pytest.mark.parametrize("category, aircraft_class, limits", list(cells(TABLE_VII)))
 def test_table_vii_every_cell(category, aircraft_class, limits):
     for k in (1, 2, 3):
-        for tau, level in ((limits[k - 1] * (1 - STEP), inside_level(limits, k)),
-                           (limits[k - 1] * (1 + STEP), outside_level(limits, k, lambda a, b: a > b))):
+        for tau, level in (
+            (limits[k - 1] * (1 - STEP), inside_level(limits, k)),
+            (limits[k - 1] * (1 + STEP), outside_level(limits, k, lambda a, b: a > b)),
+        ):
             check = run("mil-roll-mode", analysis("roll_subsidence", [-1 / tau]), category, aircraft_class)
             assert check.level == level, (tau, check.message)
             assert f"τR {tau:.3g} s" in check.message
@@ -62,8 +84,10 @@ def test_unstable_roll_mode_is_worse_than_level_3():
 def test_table_viii_every_cell(category, limits):
     for aircraft_class in CLASSES:
         for k in (1, 2, 3):
-            for double, level in ((limits[k - 1] * (1 + STEP), k),
-                                  (limits[k - 1] * (1 - STEP), outside_level(limits, k, lambda a, b: a < b))):
+            for double, level in (
+                (limits[k - 1] * (1 + STEP), k),
+                (limits[k - 1] * (1 - STEP), outside_level(limits, k, lambda a, b: a < b)),
+            ):
                 check = run("mil-spiral", analysis("spiral", [LN2 / double]), category, aircraft_class)
                 assert check.level == level
                 assert check.value == pytest.approx(double, rel=1e-12)
@@ -104,7 +128,7 @@ def test_table_vi_levels_2_and_3(category, aircraft_class):
     assert dutch(zeta_min * (1 - STEP), 5.0, category, aircraft_class).level == 3
     assert dutch(product_min / 0.5 * (1 + STEP), 0.5, category, aircraft_class).level == 2
     assert dutch(product_min / 0.5 * (1 - STEP), 0.5, category, aircraft_class).level == 3
-    assert dutch(0.001, 5.0, category, aircraft_class).level == 3   # zeta_d >= 0
+    assert dutch(0.001, 5.0, category, aircraft_class).level == 3  # zeta_d >= 0
     assert dutch(-0.001, 5.0, category, aircraft_class).level == 4
     assert dutch(0.5, 0.4 * (1 - STEP), category, aircraft_class).level == 4  # omega_nd >= 0.4 at every Level
 

@@ -45,9 +45,14 @@ def test_747_cruise_class_iii_category_b(boeing):
     # spiral -0.0073: stable                                                    -> Level 1
     result = check_file(str(boeing), config=default_config("mil-f-8785c"), aircraft_class="III", category="B")
     assert levels(result) == {
-        "mil-phugoid": 1, "mil-short-period-damping": 1, "mil-short-period-frequency": 1, "mil-dutch-roll": 3,
-        "mil-roll-mode": 2, "mil-spiral": 1, "mil-roll-spiral": 1,
-    }  # fmt: skip
+        "mil-phugoid": 1,
+        "mil-short-period-damping": 1,
+        "mil-short-period-frequency": 1,
+        "mil-dutch-roll": 3,
+        "mil-roll-mode": 2,
+        "mil-spiral": 1,
+        "mil-roll-spiral": 1,
+    }
     condition = result.conditions[0]
     assert condition.level == 3 and condition.passed is False
     frequency = next(c for c in condition.checks if c.rule == "mil-short-period-frequency")
@@ -69,8 +74,9 @@ def test_navion_class_i_category_b_is_level_1():
     # n/alpha = 0.002378 176^2 184 4.44 / (2 2750) = 10.9 g/rad, CAP 3.61^2/10.9 = 1.19 in [0.085, 3.6];
     # Dutch roll zeta 0.204 >= 0.08, zeta omega 0.487 >= 0.15, omega 2.39 >= 0.4;
     # roll tau_R 1/8.435 = 0.119 s <= 1.4; spiral stable: every check Level 1.
-    result = check_file(str(REFERENCE / "navion-nelson.yaml"), config=default_config("mil-f-8785c"),
-                        aircraft_class="I", category="B")  # fmt: skip
+    result = check_file(
+        str(REFERENCE / "navion-nelson.yaml"), config=default_config("mil-f-8785c"), aircraft_class="I", category="B"
+    )
     assert set(levels(result).values()) == {1}
     assert result.passed and result.conditions[0].level == 1
     n_alpha = 0.002378 * 176.0**2 * 184.0 * 4.44 / (2 * 2750.0)

@@ -61,8 +61,9 @@ def test_damping_message_shows_value_and_band():
 
 
 def frequency(omega, n_alpha, category, aircraft_class="I"):
-    return run("mil-short-period-frequency", analysis("short_period", pair(0.5, omega), n_alpha), category,
-               aircraft_class)
+    return run(
+        "mil-short-period-frequency", analysis("short_period", pair(0.5, omega), n_alpha), category, aircraft_class
+    )
 
 
 def cap_cells():
@@ -76,8 +77,12 @@ def cap_cells():
             yield category, math.sqrt(low * (1 - STEP) * n_alpha), n_alpha, outside_level(lows, k, lambda a, b: a < b)
             if high is not None:
                 yield category, math.sqrt(high * (1 - STEP) * n_alpha), n_alpha, inside_level(highs, k)
-                yield (category, math.sqrt(high * (1 + STEP) * n_alpha), n_alpha,
-                       outside_level(highs, k, lambda a, b: a > b))
+                yield (
+                    category,
+                    math.sqrt(high * (1 + STEP) * n_alpha),
+                    n_alpha,
+                    outside_level(highs, k, lambda a, b: a > b),
+                )
 
 
 @pytest.mark.parametrize("category, omega, n_alpha, level", list(cap_cells()))
@@ -88,11 +93,11 @@ def test_cap_lines_every_category(category, omega, n_alpha, level):
 
 # (category, classes, n/alpha chosen so the CAP line lies below the floor, floor [rad/s], Level inside, outside)
 FLOORS = [
-    ("A", ("I", "II-L", "II-C", "III", "IV"), 2.0, 1.0, 1, 2),     # Figure 1, Level 1 floor
-    ("A", ("I", "II-L", "II-C", "III", "IV"), 1.0, 0.6, 2, 3),     # Figure 1, Level 2 floor
-    ("C", ("I", "II-C", "IV"), 3.0, 0.87, 1, 2),                   # Figure 3 (read off the figure)
+    ("A", ("I", "II-L", "II-C", "III", "IV"), 2.0, 1.0, 1, 2),  # Figure 1, Level 1 floor
+    ("A", ("I", "II-L", "II-C", "III", "IV"), 1.0, 0.6, 2, 3),  # Figure 1, Level 2 floor
+    ("C", ("I", "II-C", "IV"), 3.0, 0.87, 1, 2),  # Figure 3 (read off the figure)
     ("C", ("I", "II-C", "IV"), 1.8, 0.6, 2, 4),
-    ("C", ("I", "II-C", "IV"), 0.5, 0.6, 3, 4),                    # "> 0.6 always" printed on Figure 3
+    ("C", ("I", "II-C", "IV"), 0.5, 0.6, 3, 4),  # "> 0.6 always" printed on Figure 3
     ("C", ("II-L", "III"), 2.5, 0.7, 1, 2),
     ("C", ("II-L", "III"), 1.2, 0.4, 2, 3),
 ]

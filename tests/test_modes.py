@@ -97,8 +97,13 @@ def test_two_real_roots_describe_the_slowest():
 def test_stacks_of_conditions_give_stacks_of_roots():
     """dynamics takes arrays of flight conditions: n conditions -> (n, 4, 4)."""
     d = {k: np.zeros(3) for k in equations.LONGITUDINAL_KEYS}
-    d.update(Xu=np.full(3, -0.02), Zu=np.full(3, -0.2), Zw=np.full(3, -1.0), Mw=np.array([-1.0, -2.0, -4.0]),
-             Mq=np.full(3, -1.0))  # fmt: skip
+    d.update(
+        Xu=np.full(3, -0.02),
+        Zu=np.full(3, -0.2),
+        Zw=np.full(3, -1.0),
+        Mw=np.array([-1.0, -2.0, -4.0]),
+        Mq=np.full(3, -1.0),
+    )
     mass, stiffness = equations.longitudinal_matrices(d, m=1.0, B=1.0, U0=100.0, W0=0.0, theta0=0.0, g=9.81)
     assert mass.shape == stiffness.shape == (3, 4, 4)
     roots, _ = equations.eigen(equations.state_matrix(mass, stiffness))

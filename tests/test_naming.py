@@ -82,8 +82,12 @@ def test_case4_two_equal_pairs_are_ambiguous():
     roots = np.array([a, a.conjugate(), b, b.conjugate()])
     vectors = np.ones((4, 4), complex)
     target = complex(-0.35, math.sqrt(1 - 0.35**2))
-    result = identify_longitudinal(roots, vectors, {"phugoid": [target, target.conjugate()],
-                                                    "short_period": [target, target.conjugate()]}, np.ones(4))
+    result = identify_longitudinal(
+        roots,
+        vectors,
+        {"phugoid": [target, target.conjugate()], "short_period": [target, target.conjugate()]},
+        np.ones(4),
+    )
     assert set(result.ambiguous) == {"phugoid", "short_period"}
     assert "or" in result.notes["phugoid"]
 
@@ -103,8 +107,13 @@ def test_case6_condition_level_is_4_when_a_check_fails_without_level():
     # ambiguous, their checks fail without a Level: the condition is never Level 1.
     analysis = _analysis(PATTERNS / "ambiguous.yaml")
     assert math.isclose(max(z.real for z in analysis.longitudinal.roots), 0.3164, rel_tol=1e-3)
-    result = check_file(str(PATTERNS / "ambiguous.yaml"), "mil-f-8785c", config=default_config("mil-f-8785c"),
-                        aircraft_class="I", category="B")
+    result = check_file(
+        str(PATTERNS / "ambiguous.yaml"),
+        "mil-f-8785c",
+        config=default_config("mil-f-8785c"),
+        aircraft_class="I",
+        category="B",
+    )
     condition = result.conditions[0]
     assert condition.passed is False and condition.level == 4
 

@@ -34,8 +34,10 @@ from tests.conftest import nonempty
 ROOT = Path(__file__).parent.parent
 BLOCKS = ("derivatives", "concise", "coefficients")
 DRAWS_PER_CONDITION = 170
-STABILITY = {"longitudinal": ("phugoid-stable", "short-period-stable"),
-             "lateral": ("dutch-roll-not-divergent", "roll-subsidence-stable", "spiral-time-to-double")}  # fmt: skip
+STABILITY = {
+    "longitudinal": ("phugoid-stable", "short-period-stable"),
+    "lateral": ("dutch-roll-not-divergent", "roll-subsidence-stable", "spiral-time-to-double"),
+}
 
 
 def _number(x):
@@ -47,8 +49,10 @@ def _number(x):
 
 def published_files() -> list[Path]:
     files = sorted(ROOT.glob("aircraft/*.yaml")) + sorted((ROOT / "tests" / "data").rglob("*.yaml"))
-    return nonempty([p for p in files if not p.name.endswith(".expected.yaml") and "naming" not in p.parts],
-                    "published aircraft files")
+    return nonempty(
+        [p for p in files if not p.name.endswith(".expected.yaml") and "naming" not in p.parts],
+        "published aircraft files",
+    )
 
 
 def perturbed_conditions(rng):
@@ -57,7 +61,7 @@ def perturbed_conditions(rng):
         try:
             document = yaml.safe_load(path.read_text())
             load_text(path.read_text(), str(path))
-        except Exception: # bad-input fixtures are not aircraft
+        except Exception:  # bad-input fixtures are not aircraft
             continue
         if not isinstance(document, dict) or not document.get("conditions"):
             continue
@@ -78,7 +82,7 @@ def perturbed_conditions(rng):
                 copy = dict(document, conditions=[dict(condition, **{block: values})])
                 try:
                     parsed = load_text(yaml.safe_dump(copy), path.name)
-                except Exception: # a draw can make the inertia or trim invalid
+                except Exception:  # a draw can make the inertia or trim invalid
                     continue
                 yield path.name, parsed.conditions[0]
 

@@ -34,15 +34,19 @@ CASES = [
     # base, (old, new), key as written, words the message must hold
     (NAVION, ("CLa: 4.44", "CLa: 0.0775"), "CLa", ("CLa = 0.0775 /rad", "per degree", "4.44")),
     (NAVION, ("Cmq: -9.96", "Cmq: -0.174"), "Cmq", ("Cmq = -0.174", "Cma = -0.683", "per degree")),
-    (NAVION.replace("Cnb: 0.0701", "Cnb: 0.00122"), ("Clb: -0.074", "Clb: -0.0013"), "Clb",
-     ("Clb = -0.0013", "Cnb = 0.00122", "per degree")),  # both per degree; one alone is not warned
+    (
+        NAVION.replace("Cnb: 0.0701", "Cnb: 0.00122"),
+        ("Clb: -0.074", "Clb: -0.0013"),
+        "Clb",
+        ("Clb = -0.0013", "Cnb = 0.00122", "per degree"),
+    ),  # both per degree; one alone is not warned
     (NAVION, ("CL: 0.41", "CL: 0.6"), "CL", ("CL = 0.6", "0.406", "level-flight")),
     (NAVION, ("rho: 0.002378", "rho: 1.225"), "rho", ("rho = 1.225 slug/ft³", "kg/m³")),
     (B747, ("rho: 0.3045", "rho: 2.0"), "rho", ("rho = 2 kg/m³", "slug/ft³")),
     (B747, ("V: 235.9", "V: 2500000"), "V", ("V = 2.5e+06 m/s", "speed range")),
     (B747, ("W: 2.83176e6", "m: 5.0e7"), "m", ("m = 5e+07 kg", "mass")),
     (B747, ("B: 4.49e7", "B: 4.49e3"), "B", ("B = 4490", "radius of gyration", "slug ft² or kg m²")),
-]  # fmt: skip
+]
 
 
 @pytest.mark.parametrize("base, change, key, words", CASES, ids=[c[2] + " " + c[1][1] for c in CASES])

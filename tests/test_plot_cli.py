@@ -31,8 +31,12 @@ B747 = ROOT / "aircraft" / "boeing-747-cruise.yaml"
 NT33A = ROOT / "aircraft" / "nt33a-approach.yaml"
 MAGIC = {".png": b"\x89PNG\r\n\x1a\n", ".pdf": b"%PDF-"}
 INSTALL = "pip install 'stabcheck[plot]'"
-KIND_ARGS = {"poles": [], "cap": ["--class", "I", "--category", "B"], "dutch-roll": ["--class", "I", "--category", "B"],
-             "response": []}  # fmt: skip
+KIND_ARGS = {
+    "poles": [],
+    "cap": ["--class", "I", "--category", "B"],
+    "dutch-roll": ["--class", "I", "--category", "B"],
+    "response": [],
+}
 
 
 def assert_valid_picture(path) -> None:
@@ -81,8 +85,9 @@ def test_pole_map_has_the_notes_lines_and_every_root(run_cli, tmp_path, drawn):
     assert pole_map["spiral_line"] == pytest.approx(math.log(2) / 20, rel=1e-12)
     assert (pole_map["exact_count"], pole_map["asymptotic_count"]) == (8, 8)
     ax = fig.axes[0]
-    horizontal = sorted(line.get_ydata()[0] for line in ax.lines if len(set(line.get_ydata())) == 1
-                        and len(set(line.get_xdata())) > 1)  # fmt: skip
+    horizontal = sorted(
+        line.get_ydata()[0] for line in ax.lines if len(set(line.get_ydata())) == 1 and len(set(line.get_xdata())) > 1
+    )
     assert horizontal == pytest.approx([-omega, omega], rel=1e-12)  # the lines are in the figure, not only the dict
     assert sum(len(c.get_offsets()) for c in ax.collections) == 16  # every root plotted, exact and asymptotic
     assert "North American Navion" in ax.get_title()

@@ -36,16 +36,27 @@ main()
 
 def without_matplotlib(*args) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
-    return subprocess.run([sys.executable, "-c", HIDDEN, *map(str, args)], capture_output=True, text=True, env=env,
-                          cwd=ROOT, timeout=120, check=False)  # fmt: skip
+    return subprocess.run(
+        [sys.executable, "-c", HIDDEN, *map(str, args)],
+        capture_output=True,
+        text=True,
+        env=env,
+        cwd=ROOT,
+        timeout=120,
+        check=False,
+    )
 
 
-@pytest.mark.parametrize("args", [["plot", NAVION, "-o", "{out}.png"],
-                                  ["plot", "--kind", "cap", "--class", "I", "--category", "B", NAVION,
-                                   "-o", "{out}.svg"],
-                                  ["plot", "--kind", "response", NAVION, "-o", "{out}.pdf"],
-                                  ["map", NAVION, "-o", "{out}.png"],
-                                  ["map", "--format", "json", NAVION]])  # fmt: skip
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["plot", NAVION, "-o", "{out}.png"],
+        ["plot", "--kind", "cap", "--class", "I", "--category", "B", NAVION, "-o", "{out}.svg"],
+        ["plot", "--kind", "response", NAVION, "-o", "{out}.pdf"],
+        ["map", NAVION, "-o", "{out}.png"],
+        ["map", "--format", "json", NAVION],
+    ],
+)
 def test_picture_commands_exit_2_with_the_install_line(tmp_path, args):
     out = str(tmp_path / "picture")
     result = without_matplotlib(*[str(a).format(out=out) for a in args])

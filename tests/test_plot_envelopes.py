@@ -54,8 +54,11 @@ def drawn(monkeypatch):
 def engine_roots(path) -> dict:
     """{mode: [complex]}: the exact roots of the file's first condition, from the JSON report."""
     (condition,) = json_report.json_report(engine.check_paths([str(path)]))["files"][0]["conditions"][:1]
-    return {name: [complex(re_, im) for re_, im in mode["exact"]["eigenvalues"]]
-            for name, mode in condition["modes"].items() if mode.get("exact")}  # fmt: skip
+    return {
+        name: [complex(re_, im) for re_, im in mode["exact"]["eigenvalues"]]
+        for name, mode in condition["modes"].items()
+        if mode.get("exact")
+    }
 
 
 def test_sweep_loci_are_coloured_by_v_with_one_root_per_mode_per_grid_point(run_cli, tmp_path, drawn):
@@ -78,13 +81,17 @@ def test_sweep_loci_are_coloured_by_v_with_one_root_per_mode_per_grid_point(run_
         assert all(np.sum(np.isclose(colours, v)) == 6 * k for v in SPEEDS)
     omega = 2 * math.pi / 1.25
     assert panel["period_lines"] == pytest.approx([-omega, omega]) and panel["spiral_line"] == pytest.approx(
-        math.log(2) / 20)
+        math.log(2) / 20
+    )
 
     # One grid point written out by hand (V 130, altitude 10000, W 2750): its roots are among those drawn, in
     # that point's colour.
     by_hand = tmp_path / "one-point.yaml"
-    plain = text.split("    sweep:")[0].replace("    V: 176.0\n", "    V: 130.0\n").replace("    altitude: 0\n",
-                                                                                            "    altitude: 10000\n")
+    plain = (
+        text.split("    sweep:")[0]
+        .replace("    V: 176.0\n", "    V: 130.0\n")
+        .replace("    altitude: 0\n", "    altitude: 10000\n")
+    )
     by_hand.write_text(plain)
     for mode, roots in engine_roots(by_hand).items():
         offsets = panel["collections"][mode].get_offsets()
@@ -122,16 +129,17 @@ def test_uncertainty_cloud_has_the_stated_number_of_roots(run_cli, tmp_path, dra
     assert drawn_roots == panel["roots"] and panel["count"] == sum(drawn_roots.values())
     # every sample's 8 roots fall in named modes, unless a sample lost a mode to the roll-spiral pair
     assert 0.95 * 8 * 2000 <= panel["count"] <= 8 * 2000
-    assert f"cloud of {panel['count']} exact roots: the first 2000 of the run's 3000 samples (seed 1)" in \
-        fig.axes[0].get_title()  # fmt: skip
+    assert (
+        f"cloud of {panel['count']} exact roots: the first 2000 of the run's 3000 samples (seed 1)"
+        in fig.axes[0].get_title()
+    )
 
     # Sample 1999 (the last one drawn), its values from the seeded stream, written by hand as a plain condition.
     from stabcheck.envelope.sampling import draw
     from stabcheck.io.aircraft_file import load_file
 
     spec = load_file(path).conditions[0].envelope.envelope.uncertainty
-    values, _ = draw(spec, {"coefficients.Cnb": 0.0701, "coefficients.Clb": -0.074, "coefficients.Cnr": -0.125},
-                     n=2000)  # fmt: skip
+    values, _ = draw(spec, {"coefficients.Cnb": 0.0701, "coefficients.Clb": -0.074, "coefficients.Cnr": -0.125}, n=2000)
     plain = text.split("    uncertainty:")[0]
     for key, nominal in (("Cnb", "0.0701"), ("Clb", "-0.074"), ("Cnr", "-0.125")):
         assert f"{key}: {nominal}\n" in plain
@@ -212,8 +220,7 @@ def uncertain_page(tmp_path_factory):
     from stabcheck.cli import command
 
     out = tmp_path_factory.mktemp("html") / "uncertain.html"
-    result = CliRunner().invoke(command, ["--format", "html", "-o", str(out), str(UNCERTAIN)],
-                                catch_exceptions=False)  # fmt: skip
+    result = CliRunner().invoke(command, ["--format", "html", "-o", str(out), str(UNCERTAIN)], catch_exceptions=False)
     assert result.exit_code == 0, result.output
     return out
 
@@ -242,19 +249,27 @@ def test_html_of_a_sweep_has_failed_points_first_and_worst_grid_points(run_cli, 
     assert failing and result.exit_code == 1, "the slow sweep must fail a rule"
     assert sorted(r["rule"] for r in worst[: len(failing)]) == failing
     assert all(r["cells"][0] == "FAIL" for r in worst[: len(failing)])
-    assert all(r["cells"][0] == "PASS" and r["cells"][4] == "grid points" for r in worst[len(failing):])
+    assert all(r["cells"][0] == "PASS" and r["cells"][4] == "grid points" for r in worst[len(failing) :])
     html_text = out.read_text("utf-8")
     assert html_text.index('class="failed-points"') < html_text.index('class="worst-cases"')
     assert "loci over 12 grid points, coloured by V" in html_text and not page.of("probability")
 
 
-@pytest.mark.skipif(BROWSER is None, reason="no Chromium found (/usr/bin/chromium or chromium on PATH; .ci/run "
-                                            "installs Debian's chromium where apt-get can): the uncertain "
-                                            "condition's HTML report was not rendered in a browser")  # fmt: skip
+@pytest.mark.skipif(
+    BROWSER is None,
+    reason="no Chromium found (/usr/bin/chromium or chromium on PATH; .ci/run "
+    "installs Debian's chromium where apt-get can): the uncertain "
+    "condition's HTML report was not rendered in a browser",
+)
 def test_html_of_an_uncertain_condition_renders_in_headless_chromium(uncertain_page, tmp_path):
     profile = f"--user-data-dir={tmp_path / 'profile'}"
-    dom = subprocess.run([BROWSER, *FLAGS, profile, "--dump-dom", uncertain_page.as_uri()], capture_output=True,
-                         text=True, timeout=120, check=True).stdout  # fmt: skip
+    dom = subprocess.run(
+        [BROWSER, *FLAGS, profile, "--dump-dom", uncertain_page.as_uri()],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=True,
+    ).stdout
     page = EnvelopePage()
     page.feed(dom)
     check_envelope_page(page)

@@ -33,13 +33,15 @@ def navion_condition_json():
 
 
 def horizontal_lines(ax):
-    return sorted(line.get_ydata()[0] for line in ax.lines if len(set(line.get_ydata())) == 1
-                  and len(set(line.get_xdata())) > 1)  # fmt: skip
+    return sorted(
+        line.get_ydata()[0] for line in ax.lines if len(set(line.get_ydata())) == 1 and len(set(line.get_xdata())) > 1
+    )
 
 
 def vertical_lines(ax):
-    return sorted(line.get_xdata()[0] for line in ax.lines if len(set(line.get_xdata())) == 1
-                  and len(set(line.get_ydata())) > 1)  # fmt: skip
+    return sorted(
+        line.get_xdata()[0] for line in ax.lines if len(set(line.get_xdata())) == 1 and len(set(line.get_ydata())) > 1
+    )
 
 
 # --- pole map ---------------------------------------------------------------------------------------------------
@@ -114,8 +116,9 @@ def rule_level_short_period(zeta: float, cap: float, n_alpha: float, category: s
         root = math.sqrt(zeta * zeta - 1)
         roots = [complex(-omega * (zeta - root)), complex(-omega * (zeta + root))]
     a = analysis("short_period", roots, n_alpha)
-    levels = [run(r, a, category, aircraft_class).level for r in ("mil-short-period-damping",
-                                                                  "mil-short-period-frequency")]  # fmt: skip
+    levels = [
+        run(r, a, category, aircraft_class).level for r in ("mil-short-period-damping", "mil-short-period-frequency")
+    ]
     return max(levels)
 
 
@@ -132,10 +135,17 @@ ZETAS = np.linspace(0.053, 2.447, 23)
 CAPS = np.geomspace(0.0123, 61.0, 23)
 
 
-@pytest.mark.parametrize("category, aircraft_class, n_alpha, chart_n_alpha", [
-    ("A", "I", 30.0, None), ("B", "I", 30.0, None), ("C", "I", 30.0, None),
-    ("C", "I", 2.0, 2.0), ("C", "II-L", 1.5, 1.5), ("A", "IV", 2.0, 2.0),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "category, aircraft_class, n_alpha, chart_n_alpha",
+    [
+        ("A", "I", 30.0, None),
+        ("B", "I", 30.0, None),
+        ("C", "I", 30.0, None),
+        ("C", "I", 2.0, 2.0),
+        ("C", "II-L", 1.5, 1.5),
+        ("A", "IV", 2.0, 2.0),
+    ],
+)
 def test_cap_regions_give_the_rules_level(category, aircraft_class, n_alpha, chart_n_alpha):
     regions = mil_charts.cap_regions(category, aircraft_class, chart_n_alpha)
     seen = set()
@@ -159,12 +169,15 @@ def test_cap_chart_draws_the_regions():
 
 
 def rule_level_dutch_roll(omega, zeta, ratio, category, aircraft_class):
-    return run("mil-dutch-roll", analysis("dutch_roll", pair(zeta, omega), phi_over_beta=ratio), category,
-               aircraft_class).level  # fmt: skip
+    return run(
+        "mil-dutch-roll", analysis("dutch_roll", pair(zeta, omega), phi_over_beta=ratio), category, aircraft_class
+    ).level
 
 
-@pytest.mark.parametrize("category, aircraft_class, ratio", [("A", "I", 0.1), ("B", "III", 0.1), ("C", "II-L", 0.1),
-                                                             ("A", "IV", 4.0), ("C", "III", 6.0)])  # fmt: skip
+@pytest.mark.parametrize(
+    "category, aircraft_class, ratio",
+    [("A", "I", 0.1), ("B", "III", 0.1), ("C", "II-L", 0.1), ("A", "IV", 4.0), ("C", "III", 6.0)],
+)
 def test_dutch_roll_lines_give_the_rules_level(category, aircraft_class, ratio):
     ax = Figure().subplots()
     drawn = mil_charts.draw_dutch_roll_chart(ax, category, aircraft_class, [], ratio)
@@ -221,9 +234,15 @@ MAGIC = {".png": b"\x89PNG\r\n\x1a\n", ".pdf": b"%PDF"}
 
 
 @pytest.mark.parametrize("suffix", [".png", ".svg", ".pdf"])
-@pytest.mark.parametrize("kind, options", [("poles", {}), ("cap", {"aircraft_class": "I", "category": "B"}),
-                                           ("dutch-roll", {"aircraft_class": "I", "category": "B"}),
-                                           ("response", {})])  # fmt: skip
+@pytest.mark.parametrize(
+    "kind, options",
+    [
+        ("poles", {}),
+        ("cap", {"aircraft_class": "I", "category": "B"}),
+        ("dutch-roll", {"aircraft_class": "I", "category": "B"}),
+        ("response", {}),
+    ],
+)
 def test_each_suffix_writes_a_valid_file(tmp_path, suffix, kind, options):
     out = tmp_path / f"picture{suffix}"
     assert commands.plot_files([str(NAVION)], kind, str(out), {**options, "dpi": 40}) == 0
@@ -262,7 +281,9 @@ def test_without_matplotlib_the_commands_exit_2_with_the_install_line(monkeypatc
 
 
 def test_import_stabcheck_does_not_import_matplotlib():
-    code = ("import sys, stabcheck, stabcheck.cli, stabcheck.engine, stabcheck.report.json_report, "
-            "stabcheck.plots.poles, stabcheck.plots.lateral_map, stabcheck.plots.commands; "
-            "assert 'matplotlib' not in sys.modules, 'matplotlib imported'")  # fmt: skip
+    code = (
+        "import sys, stabcheck, stabcheck.cli, stabcheck.engine, stabcheck.report.json_report, "
+        "stabcheck.plots.poles, stabcheck.plots.lateral_map, stabcheck.plots.commands; "
+        "assert 'matplotlib' not in sys.modules, 'matplotlib imported'"
+    )
     subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT, env={"PYTHONPATH": str(ROOT / "src")})

@@ -37,8 +37,11 @@ def _package_modules():
 
 
 def _records_of(module):
-    return [v for v in vars(module).values()
-            if isinstance(v, type) and v.__module__ == module.__name__ and "__record_fields__" in vars(v)]  # fmt: skip
+    return [
+        v
+        for v in vars(module).values()
+        if isinstance(v, type) and v.__module__ == module.__name__ and "__record_fields__" in vars(v)
+    ]
 
 
 def _twin(module, monkeypatch):
@@ -101,10 +104,13 @@ class Plain:
     y: list = field(default_factory=list)
 
 
-@pytest.mark.parametrize(("ours", "theirs", "args"), [
-    (Frozen, FrozenTwin, [(1.0,), (1.0, (3,)), (2.0, (1, 2), {"k": 1})]),
-    (Plain, PlainTwin, [(1,), (2, [1]), (1, [])]),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    ("ours", "theirs", "args"),
+    [
+        (Frozen, FrozenTwin, [(1.0,), (1.0, (3,)), (2.0, (1, 2), {"k": 1})]),
+        (Plain, PlainTwin, [(1,), (2, [1]), (1, [])]),
+    ],
+)
 def test_equality_hash_and_repr_are_the_dataclasses(ours, theirs, args):
     for first in args:
         for second in args:
@@ -209,27 +215,32 @@ def test_replace_pickle_and_deepcopy():
 
 def test_what_records_do_not_support_is_an_error_where_the_class_is_defined():
     with pytest.raises(TypeError, match="non-default argument 'b' follows default argument"):
+
         @record
         class Order:
             a: int = 1
             b: int
 
     with pytest.raises(ValueError, match="mutable default"):
+
         @record
         class Mutable:
             a: list = []  # noqa: RUF012
 
     with pytest.raises(TypeError, match="a record inheriting a record"):
+
         @record
         class Child(Point):
             z: float = 0.0
 
     with pytest.raises(TypeError, match="ClassVar"):
+
         @record
         class WithClassVar:
             a: ClassVar[int] = 1  # noqa: F821
 
     with pytest.raises(TypeError, match="cannot overwrite attribute __setattr__"):
+
         @record(frozen=True)
         class Guarded:
             a: int

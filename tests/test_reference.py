@@ -13,8 +13,9 @@ from stabcheck.io.aircraft_file import load_file
 from stabcheck.physics.analysis import analyse
 from tests.conftest import REFERENCE, nonempty
 
-CASES = nonempty(sorted(p.stem for p in REFERENCE.glob("*.yaml") if not p.name.endswith(".expected.yaml")),
-                 "reference cases")
+CASES = nonempty(
+    sorted(p.stem for p in REFERENCE.glob("*.yaml") if not p.name.endswith(".expected.yaml")), "reference cases"
+)
 
 
 def _analysis(case):

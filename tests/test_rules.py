@@ -19,8 +19,13 @@ def analysis(nondimensional=None, **mode_roots):
     modes = {}
     for name, roots in mode_roots.items():
         exact = None if roots is None else characteristics(roots)
-        modes[name] = ModeResult(name, exact, AsymptoticResult(None), "normal" if roots else "unidentified",
-                                 note=None if roots else "lateral roots form 2 oscillatory pairs")  # fmt: skip
+        modes[name] = ModeResult(
+            name,
+            exact,
+            AsymptoticResult(None),
+            "normal" if roots else "unidentified",
+            note=None if roots else "lateral roots form 2 oscillatory pairs",
+        )
     return ConditionAnalysis(None, 1.0, nondimensional or {}, {}, modes, None, None)
 
 
@@ -37,9 +42,15 @@ def pair_with_period(period, sigma=-0.5):
 
 def test_notes_profile_has_the_eight_rules():
     assert tuple(config.defaults()["profiles"]["notes"]) == (
-        "phugoid-stable", "short-period-stable", "short-period-period", "dutch-roll-not-divergent",
-        "dutch-roll-period", "roll-damping", "roll-subsidence-stable", "spiral-time-to-double",
-    )  # fmt: skip
+        "phugoid-stable",
+        "short-period-stable",
+        "short-period-period",
+        "dutch-roll-not-divergent",
+        "dutch-roll-period",
+        "roll-damping",
+        "roll-subsidence-stable",
+        "spiral-time-to-double",
+    )
 
 
 @pytest.mark.parametrize("rule_id, mode", [("phugoid-stable", "phugoid"), ("short-period-stable", "short_period")])
@@ -52,8 +63,9 @@ def test_stable_rules_need_negative_real_part(rule_id, mode):
     assert "Re λ" in unstable.message and "≥ 0" in unstable.message
 
 
-@pytest.mark.parametrize("rule_id, mode",
-                         [("short-period-period", "short_period"), ("dutch-roll-period", "dutch_roll")])
+@pytest.mark.parametrize(
+    "rule_id, mode", [("short-period-period", "short_period"), ("dutch-roll-period", "dutch_roll")]
+)
 def test_period_rules_at_125_s(rule_id, mode):
     inside = verdict(rule_id, analysis(**{mode: pair_with_period(1.25 + 1e-4)}))
     outside = verdict(rule_id, analysis(**{mode: pair_with_period(1.25 - 1e-4)}))

@@ -44,8 +44,9 @@ def test_one_byte_over_the_limit_is_refused(tmp_path):
         read_regular_file(path, 100)
 
 
-@pytest.mark.parametrize("path, kind", [("/dev/zero", "a character device"), ("/dev/null", "a character device"),
-                                        ("/", "a directory")])  # fmt: skip
+@pytest.mark.parametrize(
+    "path, kind", [("/dev/zero", "a character device"), ("/dev/null", "a character device"), ("/", "a directory")]
+)
 def test_devices_and_directories_are_refused_at_once(path, kind):
     with pytest.raises(UnsafeFileError) as info:
         within(5, read_regular_file, path, 1000)

@@ -23,18 +23,46 @@ from tests.conftest import DATA, REFERENCE, ROOT, nonempty
 from tests.test_bad_inputs import CASES
 
 VALIDATOR = jsonschema.Draft202012Validator(schema())
-GOOD_FILES = nonempty(sorted(p for p in [*REFERENCE.glob("*.yaml"), *DATA.glob("*.yaml")] if "expected" not in p.name),
-                      "good files")
+GOOD_FILES = nonempty(
+    sorted(p for p in [*REFERENCE.glob("*.yaml"), *DATA.glob("*.yaml")] if "expected" not in p.name), "good files"
+)
 # Bad inputs a JSON Schema cannot see: the validator alone rejects them.
 VALIDATOR_ONLY = {
-    "duplicate key", "nan", "infinity", "float overflow", "huge integer", "giant integer", "area that underflows",
-    "AC - E^2 <= 0", "B missing for longitudinal", "mapping key not a word", "YAML syntax error", "tab indentation",
-    "two documents", "control character", "python object tag", "local tag", "alias bomb", "deep nesting",
-    "not UTF-8", "over the size limit", "empty file", "only comments", "bool tag on yes", "float tag on text",
-    "int tag on a fraction", "unknown local tag", "AC - E^2 within rounding", "singular after the override",
-    "speed that underflows", "chord that underflows", "span that overflows", "speed that overflows",
-    "weight that underflows", "mass that underflows to zero",
-}  # fmt: skip
+    "duplicate key",
+    "nan",
+    "infinity",
+    "float overflow",
+    "huge integer",
+    "giant integer",
+    "area that underflows",
+    "AC - E^2 <= 0",
+    "B missing for longitudinal",
+    "mapping key not a word",
+    "YAML syntax error",
+    "tab indentation",
+    "two documents",
+    "control character",
+    "python object tag",
+    "local tag",
+    "alias bomb",
+    "deep nesting",
+    "not UTF-8",
+    "over the size limit",
+    "empty file",
+    "only comments",
+    "bool tag on yes",
+    "float tag on text",
+    "int tag on a fraction",
+    "unknown local tag",
+    "AC - E^2 within rounding",
+    "singular after the override",
+    "speed that underflows",
+    "chord that underflows",
+    "span that overflows",
+    "speed that overflows",
+    "weight that underflows",
+    "mass that underflows to zero",
+}
 
 
 def test_schema_is_valid_draft_2020_12():
@@ -138,12 +166,16 @@ def test_schema_accepts_a_condition_read_from_avl_files():
     assert list(VALIDATOR.iter_errors(load(path.read_text()).data)) == []
 
 
-@pytest.mark.parametrize("edit", [
-    lambda d: d["conditions"][0].update(derivatives={"Xu": -1.0}),  # avl gives the coefficients
-    lambda d: d["conditions"][0].pop("avl"),  # then reference and a complete block are needed
-    lambda d: d["conditions"][0].update(axes="body", alpha0=2.0),  # AVL's derivatives are stability-axis
-    lambda d: d["mass"].update(avl=""),
-], ids=["avl with derivatives", "no avl and no reference", "avl with body axes", "empty mass file name"])
+@pytest.mark.parametrize(
+    "edit",
+    [
+        lambda d: d["conditions"][0].update(derivatives={"Xu": -1.0}),  # avl gives the coefficients
+        lambda d: d["conditions"][0].pop("avl"),  # then reference and a complete block are needed
+        lambda d: d["conditions"][0].update(axes="body", alpha0=2.0),  # AVL's derivatives are stability-axis
+        lambda d: d["mass"].update(avl=""),
+    ],
+    ids=["avl with derivatives", "no avl and no reference", "avl with body axes", "empty mass file name"],
+)
 def test_schema_rejects_what_the_loader_rejects_around_avl(edit, tmp_path):
     path = DATA.parent.parent / "aircraft" / "avl" / "navion-avl.yaml"
     data = load(path.read_text()).data

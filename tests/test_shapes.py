@@ -72,5 +72,6 @@ def test_dutch_roll_shape_carries_phi_over_beta_for_other_rules():
     direct = shapes.phi_over_beta(analysis.lateral.vectors[:, analysis.modes["dutch_roll"].indices[0]], 235.9)
     assert shape.ratios["phi/beta"].magnitude == pytest.approx(abs(direct), rel=1e-12)
     assert shape.ratios["phi/beta"].magnitude == pytest.approx(
-        shape.components["phi"].magnitude / shape.components["beta"].magnitude, rel=1e-12)
+        shape.components["phi"].magnitude / shape.components["beta"].magnitude, rel=1e-12
+    )
     assert np.isfinite(shape.ratios["phi/beta"].phase)

@@ -68,8 +68,7 @@ def test_reports_equal_those_of_the_per_condition_engine(golden, monkeypatch):
     path = _source(golden)
     mil = golden.endswith(".mil.json")
     config = load_config([path], None, "mil-f-8785c" if mil else None)
-    report = stabcheck.check([path], config=config, aircraft_class="I" if mil else None,
-                             category="B" if mil else None)  # fmt: skip
+    report = stabcheck.check([path], config=config, aircraft_class="I" if mil else None, category="B" if mil else None)
     got = json.loads(report.to_json())
     expected = json.loads((GOLDEN / golden).read_text("utf-8"))
     if mil:
@@ -110,14 +109,22 @@ def _perturbed_conditions(count: int, seed: int) -> list:
     out = []
     for i in range(count):
         base = bases[i % 2]
-        scale = {k: rng.uniform(0.3, 1.7) * (-1 if rng.random() < 0.04 else 1) for k in
-                 (*base.longitudinal, *base.lateral)}  # fmt: skip
+        scale = {
+            k: rng.uniform(0.3, 1.7) * (-1 if rng.random() < 0.04 else 1) for k in (*base.longitudinal, *base.lateral)
+        }
         lon = {k: v * scale[k] for k, v in base.longitudinal.items()}
         lat = {k: v * scale[k] for k, v in base.lateral.items()}
         if i % 7 == 3:
             lat = None  # a motion absent from some rows
-        out.append(records.replace(base, name=f"{base.name} #{i}", longitudinal=lon, lateral=lat,
-                                       alpha0=base.alpha0 * rng.uniform(0.5, 1.5)))  # fmt: skip
+        out.append(
+            records.replace(
+                base,
+                name=f"{base.name} #{i}",
+                longitudinal=lon,
+                lateral=lat,
+                alpha0=base.alpha0 * rng.uniform(0.5, 1.5),
+            )
+        )
     return out
 
 
@@ -236,13 +243,15 @@ def test_json_run_imports_neither_rich_nor_scipy_nor_matplotlib():
     """Nor what only a mistake in a file needs (difflib's suggestions), nor click and dataclasses (the plain
     command is parsed by cli.plain; the package's classes are records), nor a TOML parser for the project's
     own pyproject.toml above the file (it names stabcheck but cannot hold [tool.stabcheck])."""
-    code = ("import runpy, sys\n"
-            f"sys.argv = ['stabcheck', '--format', 'json', {B747!r}]\n"
-            "try:\n    runpy.run_module('stabcheck', run_name='__main__')\nexcept SystemExit:\n    pass\n"
-            "print(sorted({m.split('.')[0] for m in sys.modules}"
-            " & {'rich', 'scipy', 'matplotlib', 'pandas', 'difflib', 'click', 'dataclasses',"
-            " 'tomllib', 'tomli'}),"
-            " file=sys.stderr)\n")  # fmt: skip
+    code = (
+        "import runpy, sys\n"
+        f"sys.argv = ['stabcheck', '--format', 'json', {B747!r}]\n"
+        "try:\n    runpy.run_module('stabcheck', run_name='__main__')\nexcept SystemExit:\n    pass\n"
+        "print(sorted({m.split('.')[0] for m in sys.modules}"
+        " & {'rich', 'scipy', 'matplotlib', 'pandas', 'difflib', 'click', 'dataclasses',"
+        " 'tomllib', 'tomli'}),"
+        " file=sys.stderr)\n"
+    )
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
     done = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True, text=True, check=False)
     assert '"schema"' in done.stdout

@@ -111,8 +111,11 @@ def test_generated_python_compiles_and_passes_the_exact_matrices(path, monkeypat
     monkeypatch.setitem(sys.modules, "control", fake)
     namespace: dict = {}
     exec(code, namespace)
-    expected = [(c.name, m, A, names) for c in aircraft.conditions
-                for m, (A, names, _) in statespace.state_matrices(c, aircraft.units).items()]  # fmt: skip
+    expected = [
+        (c.name, m, A, names)
+        for c in aircraft.conditions
+        for m, (A, names, _) in statespace.state_matrices(c, aircraft.units).items()
+    ]
     assert len(fake.calls) == len(expected) == len(namespace["systems"])
     for (A, B, C, D, keywords), (name, motion, A_expected, names) in zip(fake.calls, expected, strict=True):
         np.testing.assert_array_equal(A, A_expected)  # repr round-trips every float

@@ -19,8 +19,10 @@ B747 = REFERENCE / "etkin-747-cruise.yaml"
 
 def table_text(paths, width: int = 100) -> str:
     buffer = io.StringIO()
-    render(engine.check_paths([str(p) for p in paths]), Console(file=buffer, width=width, markup=False,
-                                                               highlight=False, soft_wrap=False))  # fmt: skip
+    render(
+        engine.check_paths([str(p) for p in paths]),
+        Console(file=buffer, width=width, markup=False, highlight=False, soft_wrap=False),
+    )
     return buffer.getvalue()
 
 
@@ -55,8 +57,9 @@ def test_the_dutch_roll_approximation_has_a_footnote_instead_of_zeta_0():
 
 
 def test_unidentified_roots_are_still_shown():
-    motion = SimpleNamespace(roots=(complex(-0.5, 2.0), complex(-0.5, -2.0), -3.0 + 0j, -0.01 + 0j),
-                             unidentified=(0, 1))  # fmt: skip
+    motion = SimpleNamespace(
+        roots=(complex(-0.5, 2.0), complex(-0.5, -2.0), -3.0 + 0j, -0.01 + 0j), unidentified=(0, 1)
+    )
     rows = _unidentified_rows(SimpleNamespace(longitudinal=motion, lateral=None))
     assert [(str(r[0]), r[2]) for r in rows] == [("unidentified", "-0.5±2j")]
 

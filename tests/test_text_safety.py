@@ -25,7 +25,8 @@ NASTY = "x\\n::stop-commands::\\u001b[32m PASS\\u0007\\u202e\\u0085"
 @pytest.fixture
 def nasty_results(tmp_path):
     text = BASE.replace("aircraft: Boeing 747-100", f'aircraft: "B747 {NASTY}"').replace(
-        "- name: cruise M0.8 40000 ft", f'- name: "cruise {NASTY}"')
+        "- name: cruise M0.8 40000 ft", f'- name: "cruise {NASTY}"'
+    )
     name = os.fsdecode(b"caf\xe9\n.yaml")  # a file name that is not UTF-8: os.fsdecode gives a surrogate escape
     path = tmp_path / name
     path.write_text(text.replace("Nv: 213000.0", "Nv: -213000.0"))  # a failed rule and a warning to render

@@ -34,13 +34,24 @@ def test_suffixes_match_in_any_case_and_results_are_sorted(tmp_path):
 
 
 def test_hidden_folders_and_virtual_environments_are_not_entered_but_counted(tmp_path):
-    tree(tmp_path, {"a.yaml": AIRCRAFT, ".git/x.yaml": AIRCRAFT, ".venv/y.yaml": AIRCRAFT, "venv/z.yaml": AIRCRAFT,
-                    "node_modules/w.yaml": AIRCRAFT, "env2/pyvenv.cfg": "home = /usr\n", "env2/v.yaml": AIRCRAFT,
-                    ".hidden.yaml": AIRCRAFT})  # fmt: skip
+    tree(
+        tmp_path,
+        {
+            "a.yaml": AIRCRAFT,
+            ".git/x.yaml": AIRCRAFT,
+            ".venv/y.yaml": AIRCRAFT,
+            "venv/z.yaml": AIRCRAFT,
+            "node_modules/w.yaml": AIRCRAFT,
+            "env2/pyvenv.cfg": "home = /usr\n",
+            "env2/v.yaml": AIRCRAFT,
+            ".hidden.yaml": AIRCRAFT,
+        },
+    )
     result = expand_paths([tmp_path])
     assert result.files == (str(tmp_path / "a.yaml"),)
-    assert sorted(result.excluded) == sorted(str(tmp_path / n) for n in
-                                             (".git", ".venv", "venv", "node_modules", "env2", ".hidden.yaml"))
+    assert sorted(result.excluded) == sorted(
+        str(tmp_path / n) for n in (".git", ".venv", "venv", "node_modules", "env2", ".hidden.yaml")
+    )
 
 
 def test_a_hidden_folder_named_explicitly_is_entered(tmp_path):
@@ -58,23 +69,35 @@ def test_exclude_globs_match_the_relative_path_and_the_name(tmp_path):
 
 
 def test_files_without_a_stabcheck_key_are_skipped_visibly_and_never_one_that_has_it(tmp_path):
-    tree(tmp_path, {"ci.yml": "name: ci\non: push\njobs:\n  stabcheck:\n    runs-on: x\n",
-                    "stabcheck.yaml": "profile: notes\n", "quoted.yaml": '"stabcheck": 1\naircraft: x\n',
-                    "late.yaml": "# comment\n" * 100 + "---\nstabcheck: 1\n", "plane.yaml": AIRCRAFT,
-                    "only-comments.yaml": "# nothing yet\n"})  # fmt: skip
+    tree(
+        tmp_path,
+        {
+            "ci.yml": "name: ci\non: push\njobs:\n  stabcheck:\n    runs-on: x\n",
+            "stabcheck.yaml": "profile: notes\n",
+            "quoted.yaml": '"stabcheck": 1\naircraft: x\n',
+            "late.yaml": "# comment\n" * 100 + "---\nstabcheck: 1\n",
+            "plane.yaml": AIRCRAFT,
+            "only-comments.yaml": "# nothing yet\n",
+        },
+    )
     result = expand_paths([tmp_path])
-    assert dict(result.skipped) == {str(tmp_path / "ci.yml"): SKIP_NOT_AIRCRAFT,
-                                    str(tmp_path / "stabcheck.yaml"): SKIP_CONFIG}
-    assert result.files == tuple(str(tmp_path / n) for n in ("late.yaml", "only-comments.yaml", "plane.yaml",
-                                                             "quoted.yaml"))  # fmt: skip
+    assert dict(result.skipped) == {
+        str(tmp_path / "ci.yml"): SKIP_NOT_AIRCRAFT,
+        str(tmp_path / "stabcheck.yaml"): SKIP_CONFIG,
+    }
+    assert result.files == tuple(
+        str(tmp_path / n) for n in ("late.yaml", "only-comments.yaml", "plane.yaml", "quoted.yaml")
+    )
 
 
 def test_a_directory_with_only_skipped_files_is_an_error(tmp_path):
     tree(tmp_path, {"ci.yml": "name: ci\n"})
     result = expand_paths([tmp_path])
     assert result.errors[0].path == str(tmp_path)
-    assert result.errors[0].error == "directory holds no aircraft file to check (1 skipped as not aircraft files " \
-                                     "(no `stabcheck:` key))"  # fmt: skip
+    assert (
+        result.errors[0].error == "directory holds no aircraft file to check (1 skipped as not aircraft files "
+        "(no `stabcheck:` key))"
+    )
 
 
 def test_dangling_symlink_fifo_and_loop_are_errors_naming_the_path(tmp_path):
@@ -105,8 +128,10 @@ def walk_as_nobody(root) -> dict:
     if os.name != "posix" or not hasattr(os, "fork"):
         pytest.skip("needs POSIX fork and setuid to drop privileges")
     if os.geteuid() != 0:
-        pytest.skip("needs root to become nobody; as another user the permissions already bind, but the tree's "
-                    "owner could still list it")  # fmt: skip
+        pytest.skip(
+            "needs root to become nobody; as another user the permissions already bind, but the tree's "
+            "owner could still list it"
+        )
     read_end, write_end = os.pipe()
     pid = os.fork()
     if pid == 0:  # the child: drop privileges for good, walk, report, exit without running any cleanup

@@ -39,9 +39,18 @@ def analyse(condition: FlightCondition) -> ConditionAnalysis:
     return _analyse(condition)
 
 
-def check(paths: Iterable[str | PathLike], profile: str | None = None, config: Config | str | PathLike | None = None,
-          aircraft_class: str | None = None, category: str | None = None, exclude: tuple[str, ...] = (),
-          worst_case: bool = False, min_probability: float = 0.95, progress=None, jobs: int = 1) -> Report:
+def check(
+    paths: Iterable[str | PathLike],
+    profile: str | None = None,
+    config: Config | str | PathLike | None = None,
+    aircraft_class: str | None = None,
+    category: str | None = None,
+    exclude: tuple[str, ...] = (),
+    worst_case: bool = False,
+    min_probability: float = 0.95,
+    progress=None,
+    jobs: int = 1,
+) -> Report:
     """Check files (or folders of them) as ``stabcheck FILE...`` does and return the Report.
 
     ``profile``: ``notes`` (default) or ``mil-f-8785c``; ``config``: a Config, or the path of a
@@ -92,9 +101,14 @@ def export(path: str | PathLike, export_format: str = "json", target=None) -> st
     raise ValueError(f"unknown export format {export_format!r}; expected one of {', '.join(EXPORT_FORMATS)}")
 
 
-def diff(old: str | PathLike, new: str | PathLike, profile: str | None = None,
-         config: Config | str | PathLike | None = None, aircraft_class: str | None = None,
-         category: str | None = None):
+def diff(
+    old: str | PathLike,
+    new: str | PathLike,
+    profile: str | None = None,
+    config: Config | str | PathLike | None = None,
+    aircraft_class: str | None = None,
+    category: str | None = None,
+):
     """Check two revisions of an aircraft file and compare them (report.diff.Diff), as ``stabcheck diff`` does.
 
     Options as for ``check``. ``Diff.exit_code``: 2 a file could not be checked, 1 a rule that passed in

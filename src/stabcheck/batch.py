@@ -51,8 +51,15 @@ class ConditionResult:
 
     __slots__ = ("_analysis", "_checks", "_source", "envelope", "failure")
 
-    def __init__(self, analysis: ConditionAnalysis | None = None, checks: tuple | None = None, envelope=None, *,
-                 source=None, failure: str | None = None):  # fmt: skip
+    def __init__(
+        self,
+        analysis: ConditionAnalysis | None = None,
+        checks: tuple | None = None,
+        envelope=None,
+        *,
+        source=None,
+        failure: str | None = None,
+    ):
         self._analysis, self._checks, self._source, self.failure = analysis, checks, source, failure
         self.envelope = envelope
 
@@ -70,8 +77,7 @@ class ConditionResult:
     def checks(self) -> tuple:
         if self._checks is None:
             checked, i = self._source
-            self._checks = tuple(checks_of(checked.verdicts, i, self.analysis, checked.config,
-                                           checked.grading.row(i)))  # fmt: skip
+            self._checks = tuple(checks_of(checked.verdicts, i, self.analysis, checked.config, checked.grading.row(i)))
         return self._checks
 
     @property
@@ -125,9 +131,11 @@ def _grading_stack(grading, n: int, config: Config) -> GradingStack:
         return grading
     if grading is None or isinstance(grading, Grading):
         one = grading or Grading(required_level=config.required_level)
-        return GradingStack(np.full(n, CLASSES.index(one.aircraft_class) if one.aircraft_class in CLASSES else -1),
-                            np.full(n, CATEGORIES.index(one.category) if one.category in CATEGORIES else -1),
-                            one.required_level)  # fmt: skip
+        return GradingStack(
+            np.full(n, CLASSES.index(one.aircraft_class) if one.aircraft_class in CLASSES else -1),
+            np.full(n, CATEGORIES.index(one.category) if one.category in CATEGORIES else -1),
+            one.required_level,
+        )
     return GradingStack.of(list(grading))
 
 
@@ -135,8 +143,9 @@ def _take(grading: GradingStack, start: int, stop: int) -> GradingStack:
     return GradingStack(grading.aircraft_class[start:stop], grading.category[start:stop], grading.required_level)
 
 
-def _check_chunk(stack: ConditionStack, config: Config, grading: GradingStack, start: int = 0,
-                 keep_vectors: bool = True) -> CheckedChunk:  # fmt: skip
+def _check_chunk(
+    stack: ConditionStack, config: Config, grading: GradingStack, start: int = 0, keep_vectors: bool = True
+) -> CheckedChunk:
     """Analyse and check one chunk (in this process or a worker)."""
     analysis, _, verdicts = _analyse_and_evaluate(stack, config, grading, keep_vectors)
     return CheckedChunk(start, analysis, verdicts, config, grading)
@@ -176,16 +185,18 @@ def _ordered(function, tasks: Iterable[tuple], jobs: int) -> Iterator:
             yield pending.popleft().result()
 
 
-def check_chunks(stack: ConditionStack, config: Config, grading=None, chunk: int = CHUNK, jobs: int = 1,
-                 keep_vectors: bool = True) -> Iterator[CheckedChunk]:  # fmt: skip
+def check_chunks(
+    stack: ConditionStack, config: Config, grading=None, chunk: int = CHUNK, jobs: int = 1, keep_vectors: bool = True
+) -> Iterator[CheckedChunk]:
     """Every chunk of ``stack``, analysed and checked, in order."""
     grades = _grading_stack(grading, stack.n, config)
     tasks = ((stack.take(a, b), config, _take(grades, a, b), a, keep_vectors) for a, b in chunks(stack.n, chunk))
     yield from _ordered(_check_chunk, tasks, jobs)
 
 
-def check_conditions(conditions, config: Config | None = None, grading=None, chunk: int = CHUNK,
-                     jobs: int = 1) -> list[ConditionResult]:  # fmt: skip
+def check_conditions(
+    conditions, config: Config | None = None, grading=None, chunk: int = CHUNK, jobs: int = 1
+) -> list[ConditionResult]:
     """Analyse and check model.FlightCondition objects as stacks; one ConditionResult view per condition, in
     order (``failure`` set on a row whose equations cannot be solved or overflow; it affects no other row)."""
     config = config or default_config()
@@ -197,8 +208,15 @@ def check_conditions(conditions, config: Config | None = None, grading=None, chu
     return out
 
 
-CHARACTERISTICS = ("sigma", "natural_frequency", "damping_ratio", "period", "time_to_half", "time_to_double",
-                   "time_constant")  # fmt: skip
+CHARACTERISTICS = (
+    "sigma",
+    "natural_frequency",
+    "damping_ratio",
+    "period",
+    "time_to_half",
+    "time_to_double",
+    "time_constant",
+)
 
 
 @record
@@ -224,17 +242,24 @@ class StackResult:
             return parts[0]
         offsets = np.cumsum([0] + [p.n for p in parts])
         failures = {int(k + o): v for p, o in zip(parts, offsets, strict=False) for k, v in p.failures.items()}
-        return cls(int(offsets[-1]), np.concatenate([p.failed for p in parts]),
-                   {r: {k: np.concatenate([p.checks[r][k] for p in parts]) for k in parts[0].checks[r]}
-                    for r in parts[0].checks},
-                   {m: {k: np.concatenate([p.modes[m][k] for p in parts]) for k in parts[0].modes[m]}
-                    for m in parts[0].modes}, failures)  # fmt: skip
+        return cls(
+            int(offsets[-1]),
+            np.concatenate([p.failed for p in parts]),
+            {
+                r: {k: np.concatenate([p.checks[r][k] for p in parts]) for k in parts[0].checks[r]}
+                for r in parts[0].checks
+            },
+            {m: {k: np.concatenate([p.modes[m][k] for p in parts]) for k in parts[0].modes[m]} for m in parts[0].modes},
+            failures,
+        )
 
 
 def _arrays_of_chunk(stack: ConditionStack, config: Config, grading: GradingStack) -> StackResult:
     sa, inputs, verdicts = _analyse_and_evaluate(stack, config, grading, keep_vectors=False)
-    checks = {v.rule_id: {"passed": v.passed, "value": v.value, "limit": v.limit, "margin": v.margin,
-                          "level": v.level} for v in verdicts}  # fmt: skip
+    checks = {
+        v.rule_id: {"passed": v.passed, "value": v.value, "limit": v.limit, "margin": v.margin, "level": v.level}
+        for v in verdicts
+    }
     modes = {}
     for name in ALL_MODE_NAMES:
         m = inputs.modes[name]
@@ -243,16 +268,18 @@ def _arrays_of_chunk(stack: ConditionStack, config: Config, grading: GradingStac
     return StackResult(sa.n, sa.error, checks, modes, failures)
 
 
-def evaluate_chunks(stacks: Iterable[ConditionStack], config: Config | None = None, grading=None,
-                    jobs: int = 1) -> Iterator[StackResult]:  # fmt: skip
+def evaluate_chunks(
+    stacks: Iterable[ConditionStack], config: Config | None = None, grading=None, jobs: int = 1
+) -> Iterator[StackResult]:
     """One StackResult per given stack (chunk), in order; ``grading``: a Grading (or None) for every row."""
     config = config or default_config()
     tasks = ((stack, config, _grading_stack(grading, stack.n, config)) for stack in stacks)
     yield from _ordered(_arrays_of_chunk, tasks, jobs)
 
 
-def evaluate_stack(stack: ConditionStack, config: Config | None = None, grading=None, chunk: int = CHUNK,
-                   jobs: int = 1) -> StackResult:  # fmt: skip
+def evaluate_stack(
+    stack: ConditionStack, config: Config | None = None, grading=None, chunk: int = CHUNK, jobs: int = 1
+) -> StackResult:
     """Arrays only (see the module docstring): every rule's verdicts and every mode's characteristics."""
     config = config or default_config()
     grades = _grading_stack(grading, stack.n, config)

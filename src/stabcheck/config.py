@@ -58,8 +58,9 @@ def _read_config_text(path: Path) -> str:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         line = data[: exc.start].count(b"\n") + 1
-        raise ConfigError(str(path), [Problem(f"the configuration is not UTF-8 text (byte 0x{data[exc.start]:02x})",
-                                              (), line, 1)]) from None  # fmt: skip
+        raise ConfigError(
+            str(path), [Problem(f"the configuration is not UTF-8 text (byte 0x{data[exc.start]:02x})", (), line, 1)]
+        ) from None
 
 
 class ConfigError(Exception):
@@ -203,14 +204,28 @@ def read_config_file(path) -> tuple[Document, tuple]:
         data = _read_toml(path)
         tool = data.get("tool", {})
         if not isinstance(tool, dict):
-            raise ConfigError(str(path), [Problem(f"expected [tool] to be a table, found {describe(tool)}",
-                                                  ("tool",), _toml_line(path, "tool"))])  # fmt: skip
+            raise ConfigError(
+                str(path),
+                [
+                    Problem(
+                        f"expected [tool] to be a table, found {describe(tool)}", ("tool",), _toml_line(path, "tool")
+                    )
+                ],
+            )
         table = tool.get("stabcheck")
         if table is None:
             raise ConfigError(str(path), [Problem("no [tool.stabcheck] table in this file")])
         if not isinstance(table, dict):
-            raise ConfigError(str(path), [Problem(f"expected [tool.stabcheck] to be a table, found {describe(table)}",
-                                                  ("tool", "stabcheck"), _toml_line(path, "stabcheck"))])  # fmt: skip
+            raise ConfigError(
+                str(path),
+                [
+                    Problem(
+                        f"expected [tool.stabcheck] to be a table, found {describe(table)}",
+                        ("tool", "stabcheck"),
+                        _toml_line(path, "stabcheck"),
+                    )
+                ],
+            )
         marks = {("tool", "stabcheck", k): (_toml_line(path, k), 1) for k in table}
         return Document({"tool": {"stabcheck": table}}, marks), ("tool", "stabcheck")
     text = _read_config_text(path)
@@ -231,8 +246,9 @@ def _toml_line(path: Path, key: str) -> int | None:
     return next((i for i, line in enumerate(lines, 1) if pattern.match(line)), None)
 
 
-def load_config(paths=(), config_file=None, profile: str | None = None, required_level: int | None = None,
-                exclude: tuple = ()) -> Config:
+def load_config(
+    paths=(), config_file=None, profile: str | None = None, required_level: int | None = None, exclude: tuple = ()
+) -> Config:
     """Defaults, then the user file (``config_file`` or the one found from ``paths``), then the command line.
 
     Raises ConfigError listing every problem; nothing is analysed before this returns.
@@ -251,8 +267,13 @@ def load_config(paths=(), config_file=None, profile: str | None = None, required
     return merge(user, profile, required_level, None if path is None else str(path), exclude)
 
 
-def merge(user: dict, profile: str | None = None, required_level: int | None = None, path: str | None = None,
-          exclude: tuple = ()) -> Config:
+def merge(
+    user: dict,
+    profile: str | None = None,
+    required_level: int | None = None,
+    path: str | None = None,
+    exclude: tuple = (),
+) -> Config:
     """A validated user table merged over the defaults; command-line values win over the file's."""
     data = defaults()
     name = profile or user.get("profile") or DEFAULT_PROFILE
@@ -307,8 +328,9 @@ def _validate(check: Checker, table, path: tuple) -> dict:
     for rule_id, value in rules.items():
         where = path + ("rules", rule_id)
         if rule_id not in data["rules"]:
-            check.fail(where, f"unknown rule id{suggest(rule_id, data['rules'])}; expected one of "
-                              f"{', '.join(data['rules'])}")  # fmt: skip
+            check.fail(
+                where, f"unknown rule id{suggest(rule_id, data['rules'])}; expected one of {', '.join(data['rules'])}"
+            )
         elif isinstance(value, dict):
             options = dict(value)
             if "enabled" in options:
@@ -327,8 +349,10 @@ def _shape(check: Checker, default, value, path: tuple, what: str = "key") -> No
             return
         for key, item in value.items():
             if key not in default:
-                check.fail(path + (key,), f"unknown {what}{suggest(key, default)}; expected one of "
-                                          f"{', '.join(map(str, default))}")  # fmt: skip
+                check.fail(
+                    path + (key,),
+                    f"unknown {what}{suggest(key, default)}; expected one of {', '.join(map(str, default))}",
+                )
             else:
                 _shape(check, default[key], item, path + (key,))
     elif isinstance(default, list):

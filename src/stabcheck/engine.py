@@ -49,6 +49,7 @@ __all__ = [
     "missing_inputs",
 ]
 
+
 @record(frozen=True)
 class FileResult:
     """One file: its aircraft and checked conditions, or the InputError that kept it from being checked."""
@@ -69,10 +70,17 @@ class FileResult:
         return sum(ch.passed is not None for c in self.conditions for ch in c.checks)
 
 
-def check_file(path: str, profile: str = DEFAULT_PROFILE, config: Config | None = None,
-               aircraft_class: str | None = None, category: str | None = None,
-               envelope_options=None, aircraft: Aircraft | None = None, jobs: int = 1,
-               chunk: int = CHUNK) -> FileResult:  # fmt: skip
+def check_file(
+    path: str,
+    profile: str = DEFAULT_PROFILE,
+    config: Config | None = None,
+    aircraft_class: str | None = None,
+    category: str | None = None,
+    envelope_options=None,
+    aircraft: Aircraft | None = None,
+    jobs: int = 1,
+    chunk: int = CHUNK,
+) -> FileResult:
     """Load, analyse and check one file. ``config`` (default: ``profile``'s shipped rules) says what runs;
     ``aircraft_class`` and ``category`` override the file's (command-line --class and --category);
     ``envelope_options`` (envelope.run.EnvelopeOptions) how swept and uncertain conditions are evaluated;
@@ -87,8 +95,10 @@ def check_file(path: str, profile: str = DEFAULT_PROFILE, config: Config | None 
     problems = missing_inputs(aircraft, config, aircraft_class, category)
     if problems:
         return FileResult(name, error=InputError(name, problems))
-    gradings = [Grading(aircraft_class or aircraft.aircraft_class, category or condition.category,
-                        config.required_level) for condition in aircraft.conditions]  # fmt: skip
+    gradings = [
+        Grading(aircraft_class or aircraft.aircraft_class, category or condition.category, config.required_level)
+        for condition in aircraft.conditions
+    ]
     results = check_conditions(aircraft.conditions, config, gradings, chunk=chunk, jobs=jobs)
     for condition, result in zip(aircraft.conditions, results, strict=True):
         if result.failure is not None:
@@ -108,39 +118,72 @@ def missing_inputs(aircraft: Aircraft, config: Config, aircraft_class=None, cate
     users = {item: ", ".join(r for r in config.rules if item in REGISTRY[r].needs) for item in wanted}
     problems = []
     if "class" in wanted and not (aircraft_class or aircraft.aircraft_class):
-        problems.append(Problem(f"missing: profile {config.profile} needs the aircraft Class ({', '.join(CLASSES)}); "
-                                "add `class:` at the top of the file or pass --class", ("class",)))  # fmt: skip
+        problems.append(
+            Problem(
+                f"missing: profile {config.profile} needs the aircraft Class ({', '.join(CLASSES)}); "
+                "add `class:` at the top of the file or pass --class",
+                ("class",),
+            )
+        )
     for i, condition in enumerate(aircraft.conditions):
         where = ("conditions", i)
         if "category" in wanted and not (category or condition.category):
-            problems.append(Problem(f"missing: profile {config.profile} needs the flight-phase Category "
-                                    f"({', '.join(CATEGORIES)}); add `category:` to the condition or pass --category",
-                                    where + ("category",), condition.line))  # fmt: skip
-        if ("CLa" in wanted and condition.longitudinal is not None and condition.CLa is None
-                and condition.longitudinal.get("Zw") is None):
-            problems.append(Problem(f"missing: {users['CLa']} needs n/α, so the lift-curve slope CLa [1/rad]; "
-                                    "add `CLa:` to the condition (or use a coefficients block), or disable the rule",
-                                    where + ("CLa",), condition.line))  # fmt: skip
+            problems.append(
+                Problem(
+                    f"missing: profile {config.profile} needs the flight-phase Category "
+                    f"({', '.join(CATEGORIES)}); add `category:` to the condition or pass --category",
+                    where + ("category",),
+                    condition.line,
+                )
+            )
+        if (
+            "CLa" in wanted
+            and condition.longitudinal is not None
+            and condition.CLa is None
+            and condition.longitudinal.get("Zw") is None
+        ):
+            problems.append(
+                Problem(
+                    f"missing: {users['CLa']} needs n/α, so the lift-curve slope CLa [1/rad]; "
+                    "add `CLa:` to the condition (or use a coefficients block), or disable the rule",
+                    where + ("CLa",),
+                    condition.line,
+                )
+            )
     return problems
 
 
 def _overflow(path: str, condition, what: str) -> InputError:
-    message = (f"condition {condition.name!r}: {what}; the numbers overflow in the analysis "
-               "(check their magnitudes and the file's units)")  # fmt: skip
+    message = (
+        f"condition {condition.name!r}: {what}; the numbers overflow in the analysis "
+        "(check their magnitudes and the file's units)"
+    )
     return InputError(path, [Problem(message, (), condition.line, None)])
 
 
-def check_paths(paths, profile: str = DEFAULT_PROFILE, config: Config | None = None,
-                aircraft_class: str | None = None, category: str | None = None,
-                envelope_options=None, jobs: int = 1) -> list[FileResult]:
+def check_paths(
+    paths,
+    profile: str = DEFAULT_PROFILE,
+    config: Config | None = None,
+    aircraft_class: str | None = None,
+    category: str | None = None,
+    envelope_options=None,
+    jobs: int = 1,
+) -> list[FileResult]:
     """Every file of ``paths`` (walked by io.walk.expand_paths with the configuration's excludes), checked."""
     walk = expand_paths(paths, config.exclude if config else ())
     return list(check_walk(walk, profile, config, aircraft_class, category, envelope_options, jobs).files)
 
 
-def check_walk(walk: WalkResult, profile: str = DEFAULT_PROFILE, config: Config | None = None,
-               aircraft_class: str | None = None, category: str | None = None, envelope_options=None,
-               jobs: int = 1) -> Report:
+def check_walk(
+    walk: WalkResult,
+    profile: str = DEFAULT_PROFILE,
+    config: Config | None = None,
+    aircraft_class: str | None = None,
+    category: str | None = None,
+    envelope_options=None,
+    jobs: int = 1,
+) -> Report:
     """Check every file of a walk, each under its own guard: an internal error in one file is kept in its
     FileResult (``crash``, exit 3 at the end) and the other files are still checked.
 
@@ -176,8 +219,9 @@ def check_walk(walk: WalkResult, profile: str = DEFAULT_PROFILE, config: Config 
                 results.append(FileResult(name, error=InputError(name, [Problem(too_many)])))
             else:
                 try:
-                    results.append(check_file(path, profile, config, aircraft_class, category, envelope_options,
-                                              item, jobs))  # fmt: skip
+                    results.append(
+                        check_file(path, profile, config, aircraft_class, category, envelope_options, item, jobs)
+                    )
                 except Exception as exc:
                     results.append(FileResult(name, crash=_crash(exc)))
     finally:

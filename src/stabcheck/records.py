@@ -91,8 +91,9 @@ else:
                 delattr(cls, name)
             elif value is not _MISSING:
                 if type(value).__hash__ is None:
-                    raise ValueError(f"mutable default {type(value)} for field {name} is not allowed: "
-                                     "use default_factory")  # fmt: skip
+                    raise ValueError(
+                        f"mutable default {type(value)} for field {name} is not allowed: use default_factory"
+                    )
                 defaults[name] = value
             elif defaults or factories:
                 raise TypeError(f"record {cls.__qualname__}: non-default argument {name!r} follows default argument")

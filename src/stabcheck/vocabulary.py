@@ -38,8 +38,16 @@ COUPLED = {
 }
 ALL_MODE_NAMES = MODE_NAMES + EXTRA_MODE_NAMES
 # The identification word of a mode (SPEC sections 1.6 and 4.2: ``modes.X.identification``).
-IDENTIFICATION_WORDS = ("normal", "split", "overdamped", "third-oscillatory", "divergent", "roll-spiral",
-                        "near-repeated", "unidentified")  # fmt: skip
+IDENTIFICATION_WORDS = (
+    "normal",
+    "split",
+    "overdamped",
+    "third-oscillatory",
+    "divergent",
+    "roll-spiral",
+    "near-repeated",
+    "unidentified",
+)
 UNIDENTIFIED = IDENTIFICATION_WORDS[-1]  # a root no mode takes (pictures, tables)
 
 MOTION_OF = {
@@ -71,10 +79,22 @@ STATE_OF = {LONGITUDINAL: LONGITUDINAL_STATE, LATERAL: LATERAL_STATE}
 # --- derivative keys ---------------------------------------------------------------------------------------------
 # Dimensional derivatives the equations use, in the file's axes (SPEC section 1.1).
 LONGITUDINAL_KEYS = (
-    "Xu", "Xw", "Xq", "Xudot", "Xwdot",
-    "Zu", "Zw", "Zq", "Zudot", "Zwdot",
-    "Mu", "Mw", "Mq", "Mudot", "Mwdot",
-)  # fmt: skip
+    "Xu",
+    "Xw",
+    "Xq",
+    "Xudot",
+    "Xwdot",
+    "Zu",
+    "Zw",
+    "Zq",
+    "Zudot",
+    "Zwdot",
+    "Mu",
+    "Mw",
+    "Mq",
+    "Mudot",
+    "Mwdot",
+)
 LATERAL_KEYS = ("Yv", "Yp", "Yr", "Lv", "Lp", "Lr", "Nv", "Np", "Nr")
 
 # Keys of each derivative block of the file (SPEC section 2.1): per motion (required, optional), and other keys.
@@ -103,9 +123,23 @@ TOP_KEYS = ("stabcheck", "aircraft", "source", "units", "class", "reference", "m
 REFERENCE_KEYS = ("S", "c", "b")
 MASS_KEYS = ("m", "W", "A", "B", "C", "E", "avl")
 CONDITION_KEYS = (
-    "name", "V", "rho", "altitude", "axes", "alpha0", "gamma0", "CL", "g", "mass",
-    *BLOCKS, "category", "CLa", "sweep", "uncertainty", "avl",
-)  # fmt: skip
+    "name",
+    "V",
+    "rho",
+    "altitude",
+    "axes",
+    "alpha0",
+    "gamma0",
+    "CL",
+    "g",
+    "mass",
+    *BLOCKS,
+    "category",
+    "CLa",
+    "sweep",
+    "uncertainty",
+    "avl",
+)
 # A condition's ``avl`` names an AVL .st file, a mass block's ``avl`` an AVL .mass file (SPEC section 8).
 
 # --- flying-qualities grading (MIL-F-8785C) ----------------------------------------------------------------------

@@ -41,8 +41,9 @@ class DefaultGroup(click.Group):
         return super().parse_args(ctx, args)
 
 
-@click.group("stabcheck", cls=DefaultGroup, epilog=CHECK_EXAMPLES,
-             context_settings={"help_option_names": ["-h", "--help"]})
+@click.group(
+    "stabcheck", cls=DefaultGroup, epilog=CHECK_EXAMPLES, context_settings={"help_option_names": ["-h", "--help"]}
+)
 @click.version_option(__version__, prog_name="stabcheck")
 def main_group() -> None:
     """Check aircraft files' dynamic modes against handling-qualities rules.

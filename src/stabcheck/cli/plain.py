@@ -21,8 +21,7 @@ from stabcheck.vocabulary import CATEGORIES, CLASSES, FORMATS, PROFILES
 SUBCOMMANDS = ("check", "diff", "export", "map", "plot")
 
 # Flags: option -> run_check keyword (True when given).
-FLAGS = {"--worst-case": "worst_case", "--nondimensional": "nondimensional", "--shapes": "shapes",
-         "--debug": "debug"}  # fmt: skip
+FLAGS = {"--worst-case": "worst_case", "--nondimensional": "nondimensional", "--shapes": "shapes", "--debug": "debug"}
 
 
 def _digits(text: str) -> bool:
@@ -67,10 +66,21 @@ VALUED = {
 
 # click's defaults for the check subcommand (cli.check).
 DEFAULTS: dict[str, object] = {
-    "output_format": "table", "output": None, "profile": None, "aircraft_class": None, "category": None,
-    "required_level": None, "config_file": None, "exclude": (), "nondimensional": False, "shapes": False,
-    "worst_case": False, "min_probability": 0.95, "jobs": 1, "debug": False,
-}  # fmt: skip
+    "output_format": "table",
+    "output": None,
+    "profile": None,
+    "aircraft_class": None,
+    "category": None,
+    "required_level": None,
+    "config_file": None,
+    "exclude": (),
+    "nondimensional": False,
+    "shapes": False,
+    "worst_case": False,
+    "min_probability": 0.95,
+    "jobs": 1,
+    "debug": False,
+}
 
 
 def parse(args: list[str]) -> dict[str, object] | None:

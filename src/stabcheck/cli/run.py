@@ -47,8 +47,9 @@ def guarded(debug: bool, work) -> None:
         if debug:
             raise
         reason = printable(" ".join(str(exc).split())[:300])  # one line
-        echo(f"stabcheck: internal error: {type(exc).__name__}: {reason} (run with --debug for the traceback)",
-             err=True)  # fmt: skip
+        echo(
+            f"stabcheck: internal error: {type(exc).__name__}: {reason} (run with --debug for the traceback)", err=True
+        )
         sys.exit(EXIT_INTERNAL)
     sys.exit(code)
 
@@ -67,8 +68,22 @@ def quiet_pipe() -> None:
         pass
 
 
-def run_check(paths, output_format, output, profile, aircraft_class, category, required_level, config_file, exclude,
-           nondimensional, shapes, worst_case=False, min_probability=0.95, jobs=1) -> int:
+def run_check(
+    paths,
+    output_format,
+    output,
+    profile,
+    aircraft_class,
+    category,
+    required_level,
+    config_file,
+    exclude,
+    nondimensional,
+    shapes,
+    worst_case=False,
+    min_probability=0.95,
+    jobs=1,
+) -> int:
     from stabcheck.api import check
     from stabcheck.config import ConfigError, load_config
     from stabcheck.report import RenderOptions, write_atomic, write_report
@@ -80,9 +95,17 @@ def run_check(paths, output_format, output, profile, aircraft_class, category, r
         echo(f"stabcheck: configuration error:\n{exc}", err=True)
         return EXIT_USAGE
     warn_unused_options(config, aircraft_class=aircraft_class, category=category, required_level=required_level)
-    report = check(paths, config=config, aircraft_class=aircraft_class, category=category, exclude=exclude,
-                   worst_case=worst_case, min_probability=min_probability, progress=ProgressBar(sys.stderr),
-                   jobs=jobs)
+    report = check(
+        paths,
+        config=config,
+        aircraft_class=aircraft_class,
+        category=category,
+        exclude=exclude,
+        worst_case=worst_case,
+        min_probability=min_probability,
+        progress=ProgressBar(sys.stderr),
+        jobs=jobs,
+    )
     for path, reason in report.skipped:
         echo(f"skipped: {printable(path)}: {reason}", err=True)
     for result in report.files:
@@ -91,8 +114,11 @@ def run_check(paths, output_format, output, profile, aircraft_class, category, r
         if result.crash is not None:
             echo(f"{printable(result.path)}: {result.crash}", err=True)
     if report.evaluated == 0 and all(r.error is None and r.crash is None for r in report.files):
-        echo("stabcheck: nothing was checked: no rule was evaluated (every rule disabled, or no derivatives "
-                   "for the motions the rules judge); that is not a pass", err=True)  # fmt: skip
+        echo(
+            "stabcheck: nothing was checked: no rule was evaluated (every rule disabled, or no derivatives "
+            "for the motions the rules judge); that is not a pass",
+            err=True,
+        )
     if output is not None:
         clash = same_file(output, [r.path for r in report.files])
         if clash:
@@ -104,8 +130,9 @@ def run_check(paths, output_format, output, profile, aircraft_class, category, r
 
         console = Console(markup=False, highlight=False, soft_wrap=False)
         console.on_broken_pipe = broken_pipe  # type: ignore[method-assign]  # rich's own handler exits 1
-    options = RenderOptions(config.profile, nondimensional, shapes, width=_stdout_width(), console=console,
-                            excluded=len(report.excluded))  # fmt: skip
+    options = RenderOptions(
+        config.profile, nondimensional, shapes, width=_stdout_width(), console=console, excluded=len(report.excluded)
+    )
     if output is None:
         write_report(output_format, report.files, options, lambda piece: echo(piece, nl=False))
         return report.exit_code
@@ -122,9 +149,11 @@ def warn_unused_options(config, **given) -> None:
     from stabcheck.rules import REGISTRY
 
     rules = [REGISTRY[r] for r in config.rules]
-    used = {"aircraft_class": any("class" in r.needs for r in rules),
-            "category": any("category" in r.needs for r in rules),
-            "required_level": any(r.graded for r in rules)}  # fmt: skip
+    used = {
+        "aircraft_class": any("class" in r.needs for r in rules),
+        "category": any("category" in r.needs for r in rules),
+        "required_level": any(r.graded for r in rules),
+    }
     for name, value in given.items():
         if value is not None and not used[name]:
             option = "--class" if name == "aircraft_class" else "--" + name.replace("_", "-")
@@ -166,5 +195,3 @@ def _stdout_width() -> int:
     import shutil  # (and the archive modules it imports) only for a terminal
 
     return shutil.get_terminal_size((80, 24)).columns
-
-

@@ -32,10 +32,20 @@ fails in NEW, 2 a file could not be checked (or usage error), 3 internal error.
 
 @main_group.command("export", epilog=EXPORT_EXAMPLES)
 @click.argument("path", metavar="FILE")
-@click.option("--format", "export_format", type=click.Choice(("json", "python", "mat")), default=None,
-              help="json (default) or python to stdout or -o; mat needs -o [default: mat when -o ends in .mat].")
-@click.option("--output", "-o", type=click.Path(dir_okay=False), default=None,
-              help="Write to this file instead of stdout; FILE.mat writes MATLAB.")
+@click.option(
+    "--format",
+    "export_format",
+    type=click.Choice(("json", "python", "mat")),
+    default=None,
+    help="json (default) or python to stdout or -o; mat needs -o [default: mat when -o ends in .mat].",
+)
+@click.option(
+    "--output",
+    "-o",
+    type=click.Path(dir_okay=False),
+    default=None,
+    help="Write to this file instead of stdout; FILE.mat writes MATLAB.",
+)
 @click.option("--debug", is_flag=True, help="Show the traceback of an internal error.")
 def export_command(path, export_format, output, debug) -> None:
     """State matrices A of x' = A x (x = u, w, q, theta and v, p, r, phi) of every condition.
@@ -77,16 +87,40 @@ def _export(path, export_format, output) -> int:
 @main_group.command("diff", epilog=DIFF_EXAMPLES)
 @click.argument("old", metavar="OLD")
 @click.argument("new", metavar="NEW")
-@click.option("--format", "output_format", type=click.Choice(("table", "json", "github")), default="table",
-              show_default=True, help="github = ::error per rule that went from pass to fail, ::notice the reverse.")
-@click.option("--profile", type=click.Choice(PROFILES), default=None,
-              help="Rule set to check both files against [default: the configuration's, else notes].")
-@click.option("--class", "aircraft_class", type=click.Choice(CLASSES), default=None,
-              help="MIL-F-8785C aircraft Class, overriding the files' `class`.")
-@click.option("--category", type=click.Choice(CATEGORIES), default=None,
-              help="MIL-F-8785C flight-phase Category, overriding every condition's `category`.")
-@click.option("--config", "config_file", type=click.Path(exists=True, dir_okay=False), default=None,
-              help="Configuration file [default: the nearest one from the files' folder upwards].")
+@click.option(
+    "--format",
+    "output_format",
+    type=click.Choice(("table", "json", "github")),
+    default="table",
+    show_default=True,
+    help="github = ::error per rule that went from pass to fail, ::notice the reverse.",
+)
+@click.option(
+    "--profile",
+    type=click.Choice(PROFILES),
+    default=None,
+    help="Rule set to check both files against [default: the configuration's, else notes].",
+)
+@click.option(
+    "--class",
+    "aircraft_class",
+    type=click.Choice(CLASSES),
+    default=None,
+    help="MIL-F-8785C aircraft Class, overriding the files' `class`.",
+)
+@click.option(
+    "--category",
+    type=click.Choice(CATEGORIES),
+    default=None,
+    help="MIL-F-8785C flight-phase Category, overriding every condition's `category`.",
+)
+@click.option(
+    "--config",
+    "config_file",
+    type=click.Path(exists=True, dir_okay=False),
+    default=None,
+    help="Configuration file [default: the nearest one from the files' folder upwards].",
+)
 @click.option("--debug", is_flag=True, help="Show the traceback of an internal error.")
 def diff_command(old, new, output_format, profile, aircraft_class, category, config_file, debug) -> None:
     """Compare two revisions of an aircraft file: modes side by side, verdicts that changed.
@@ -112,5 +146,3 @@ def _diff(old, new, output_format, profile, aircraft_class, category, config_fil
         click.echo(text, err=True)
     click.echo(render(output_format, result), nl=False)
     return result.exit_code
-
-

@@ -62,8 +62,16 @@ class GridColumns:
     why it is not a valid flight condition; ``checked`` the engine.CheckedChunk of the valid points (None when
     there is none), ``index`` the point of each checked row."""
 
-    def __init__(self, base: str, names: tuple, rows: np.ndarray, problems: dict, checked, index: np.ndarray,
-                 min_probability: float):  # fmt: skip
+    def __init__(
+        self,
+        base: str,
+        names: tuple,
+        rows: np.ndarray,
+        problems: dict,
+        checked,
+        index: np.ndarray,
+        min_probability: float,
+    ):
         self.base, self.names, self.rows, self.min_probability = base, tuple(names), rows, min_probability
         self.row = np.full(len(rows), -1, np.intp)  # the checked row of each point, -1 for none
         self.problems = dict(problems)
@@ -135,8 +143,9 @@ class GridColumns:
             return out
         take = np.where(self.ok, self.row, 0)
         level = np.stack([v.level[take].astype(np.int64) for v in self.checks], axis=1)
-        failed_without = np.stack([(v.passed[take] == FAIL) & (v.level[take] == 0) for v in self.checks],
-                                  axis=1).any(axis=1)  # fmt: skip
+        failed_without = np.stack([(v.passed[take] == FAIL) & (v.level[take] == 0) for v in self.checks], axis=1).any(
+            axis=1
+        )
         graded = self.ok & (level > 0).any(axis=1)
         worst = np.where(failed_without, WORSE_THAN_3, level.max(axis=1))
         for i in np.flatnonzero(graded).tolist():
@@ -176,8 +185,10 @@ class GridColumns:
                     continue
                 chars = table.exact[name]
                 has = keyed & found_at[:, code] & (chars["count"][take] > 0)
-                word = [codes.WORDS[w] if w != codes.NO_WORD and not lo else UNIDENTIFIED_WORD
-                        for w, lo in zip(word_at[:, code].tolist(), lost.tolist(), strict=True)]  # fmt: skip
+                word = [
+                    codes.WORDS[w] if w != codes.NO_WORD and not lo else UNIDENTIFIED_WORD
+                    for w, lo in zip(word_at[:, code].tolist(), lost.tolist(), strict=True)
+                ]
                 out[name] = (keyed, has, chars, word)
         return out
 
@@ -223,8 +234,14 @@ class GridColumns:
         checked = self._checked_again()
         sa = checked.analysis
         checks = tuple(checks_of(checked.verdicts, k, _LazyView(sa, k), checked.config, checked.grading.row(k)))
-        return PointResult(name, values, _record_modes(sa, self._tables, k), checks, self.levels()[i],
-                           min_probability=self.min_probability)  # fmt: skip
+        return PointResult(
+            name,
+            values,
+            _record_modes(sa, self._tables, k),
+            checks,
+            self.levels()[i],
+            min_probability=self.min_probability,
+        )
 
 
 @record(frozen=True)
@@ -256,8 +273,11 @@ def _mode_tables(sa) -> list[_Naming]:
             found[:, code] = (a.mode == code).any(axis=1)
         names = MODES_OF[motion_name]
         exact = {codes.MODE_NAMES[code]: {k: motion.exact[code][k] for k in EXACT_KEYS} for code in own}
-        out.append(_Naming(names, motion.present.copy(), found, np.asarray(a.word).astype(np.int8),
-                           a.unidentified.copy(), exact))  # fmt: skip
+        out.append(
+            _Naming(
+                names, motion.present.copy(), found, np.asarray(a.word).astype(np.int8), a.unidentified.copy(), exact
+            )
+        )
     return out
 
 

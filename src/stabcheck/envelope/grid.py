@@ -80,5 +80,7 @@ def held_derivatives_warning(condition: dict, names) -> str | None:
     varied = [n for n in names if n in _AIR_DATA]
     if block is None or not varied:
         return None
-    return (f"{', '.join(varied)} varies but the {block} are dimensional: they are held as written at every point "
-            "(write the condition in coefficients to re-dimensionalise them with V and rho)")  # fmt: skip
+    return (
+        f"{', '.join(varied)} varies but the {block} are dimensional: they are held as written at every point "
+        "(write the condition in coefficients to re-dimensionalise them with V and rho)"
+    )

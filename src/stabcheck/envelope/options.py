@@ -53,7 +53,7 @@ def run_size(aircraft_list) -> int:
 def over_limit(total: int) -> str | None:
     if total <= MAX_CONDITIONS:
         return None
-    return (f"the run has {total:.3g} conditions (grid points x samples over every file); "
-            f"at most {MAX_CONDITIONS:.0e} in one run")  # fmt: skip
-
-
+    return (
+        f"the run has {total:.3g} conditions (grid points x samples over every file); "
+        f"at most {MAX_CONDITIONS:.0e} in one run"
+    )

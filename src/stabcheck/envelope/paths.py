@@ -44,6 +44,7 @@ def _keys(context: Context, block: str) -> tuple[tuple, tuple, tuple]:
     (lon_req, lon_opt), (lat_req, lat_opt), other = table[block]
     return lon_req + lon_opt, lat_req + lat_opt, other
 
+
 def block_of(condition: dict) -> str | None:
     found = [b for b in ("derivatives", "concise", "coefficients") if b in condition]
     return found[0] if len(found) == 1 else None
@@ -68,8 +69,9 @@ def _block_numbers(condition: dict, block: str, context: Context) -> list[str]:
         if any(k in given for k in motion) or any(_SIDESLIP.get(k) in given for k in motion if k in _SIDESLIP):
             for k in motion:
                 alternative = _SIDESLIP.get(k)
-                keys.append(alternative if alternative is not None and alternative in given and alternative in other
-                            else k)
+                keys.append(
+                    alternative if alternative is not None and alternative in given and alternative in other else k
+                )
     return keys
 
 
@@ -96,8 +98,9 @@ def check_path(check: Checker, key, where: tuple, condition: dict, context: Cont
     if key == "alpha0":
         check.fail(where, "alpha0 applies only with axes: body (stability axes have alpha0 = 0)")
     elif head in ("derivatives", "concise", "coefficients") and head != block and tail:
-        check.fail(where, f"the condition's derivatives are a {block} block, not {head}; "
-                          f"vary a key of that block ({block}.K)")  # fmt: skip
+        check.fail(
+            where, f"the condition's derivatives are a {block} block, not {head}; vary a key of that block ({block}.K)"
+        )
     elif head == block and tail and _known_key(tail, block, context):
         check.fail(where, _why_not(tail, block, condition))
     else:
@@ -119,6 +122,7 @@ def _why_not(key: str, block: str, condition: dict) -> str:
         return f"the {block} block gives {other}, not {key}; vary {block}.{other}"
     return f"the condition gives no derivatives of the motion {block}.{key} belongs to, so it cannot be varied"
 
+
 def check_value(check: Checker, value, where: tuple, path: str, context: Context) -> float | None:
     """A number a path may take: positive where the quantity must be, altitude within the ISA table."""
     if path == "altitude":
@@ -128,6 +132,7 @@ def check_value(check: Checker, value, where: tuple, path: str, context: Context
     if path in ("alpha0", "gamma0"):
         return check.number(value, where, lo=-89.0, hi=89.0)
     return check.number(value, where, positive=path in POSITIVE)
+
 
 def nominal_values(condition: dict, paths, context: Context | None = None) -> dict[str, float | None]:
     """The value each path has in the condition as written, or None where it has none.

@@ -179,8 +179,11 @@ def build_points(condition, names, rows, filename: str = "<text>") -> BuiltPoint
                 lon = {k: get(k) for k in LONGITUDINAL_KEYS}
             if lat_present:
                 lat = {k: get(k) for k in LATERAL_KEYS}
-    CLa = raw["CLa"] if block == COEFFICIENTS and lon_present else np.full(n, np.nan if condition.CLa is None
-                                                                           else condition.CLa)  # fmt: skip
+    CLa = (
+        raw["CLa"]
+        if block == COEFFICIENTS and lon_present
+        else np.full(n, np.nan if condition.CLa is None else condition.CLa)
+    )
 
     # validity: the inertias, and the quantities, products and quotients of io.validity.physics_defined
     with np.errstate(all="ignore"):
@@ -195,20 +198,42 @@ def build_points(condition, names, rows, filename: str = "<text>") -> BuiltPoint
         for x in quantities.values():
             suspect |= ~((x > 0) & np.isfinite(x))
         log = {k: np.log10(x) for k, x in quantities.items()}
-        groups = [("rho", "V", "S"), ("rho", "V", "V", "S"), ("m", "-rho", "-V", "-S"),
-                  ("m", "g", "-rho", "-V", "-V", "-S")]  # fmt: skip
+        groups = [
+            ("rho", "V", "S"),
+            ("rho", "V", "V", "S"),
+            ("m", "-rho", "-V", "-S"),
+            ("m", "g", "-rho", "-V", "-V", "-S"),
+        ]
         if lon_present:
             groups += [("rho", "V", "S", "c", "c"), ("m", "-rho", "-S", "-c"), ("B", "-m", "-c", "-c")]
         if lat_present:
-            groups += [("rho", "V", "S", "b", "b"), ("m", "-rho", "-S", "-b"), ("A", "-m", "-b", "-b"),
-                       ("C", "-m", "-b", "-b")]  # fmt: skip
+            groups += [
+                ("rho", "V", "S", "b", "b"),
+                ("m", "-rho", "-S", "-b"),
+                ("A", "-m", "-b", "-b"),
+                ("C", "-m", "-b", "-b"),
+            ]
         for group in groups:
             exponent = sum(-log[k[1:]] if k.startswith("-") else log[k] for k in group)
             suspect |= ~(np.abs(exponent) < DEGENERATE_EXPONENT - _MARGIN)
 
-    flight = {"V": V, "rho": rho, "g": g, "CL": CL, "alpha0": alpha0, "gamma0": gamma0, "m": m, "A": A, "B": B,
-              "C": C, "E": E, "S": np.full(n, float(S)), "c": np.full(n, np.nan if c is None else float(c)),
-              "b": np.full(n, np.nan if b is None else float(b)), "CLa": CLa}  # fmt: skip
+    flight = {
+        "V": V,
+        "rho": rho,
+        "g": g,
+        "CL": CL,
+        "alpha0": alpha0,
+        "gamma0": gamma0,
+        "m": m,
+        "A": A,
+        "B": B,
+        "C": C,
+        "E": E,
+        "S": np.full(n, float(S)),
+        "c": np.full(n, np.nan if c is None else float(c)),
+        "b": np.full(n, np.nan if b is None else float(b)),
+        "CLa": CLa,
+    }
     derivatives, present = {}, {}
     for motion, d in zip(MOTIONS, (lon, lat), strict=True):
         if d is None:
@@ -232,8 +257,11 @@ def build_points(condition, names, rows, filename: str = "<text>") -> BuiltPoint
         for motion in MOTIONS:
             derivatives[motion][i] = one.derivatives[motion][0]
             present[motion][i] = one.present[motion][0]
-    stack = ConditionStack({k: v[valid] for k, v in flight.items()}, {k: v[valid] for k, v in derivatives.items()},
-                           {k: v[valid] for k, v in present.items()})  # fmt: skip
+    stack = ConditionStack(
+        {k: v[valid] for k, v in flight.items()},
+        {k: v[valid] for k, v in derivatives.items()},
+        {k: v[valid] for k, v in present.items()},
+    )
     return BuiltPoints(stack, valid, problems)
 
 

@@ -52,6 +52,8 @@ KEEP = 20  # worst samples kept per rule and grid point (the search's seeds)
 PENALTY = 1.0e6  # the margin the search sees for a failure without a margin (a mode not identified, a bad point)
 SEARCH_ITERATIONS = 30  # differential-evolution generations
 SEARCH_POPULATION = 10  # members per parameter
+
+
 def _check_batch(conditions, config, grading) -> list:
     """Analyse and check many conditions as stacks (engine.check_conditions): a ConditionResult each, or the
     reason (str) it could not be evaluated (the equations cannot be solved, or a number overflows), as
@@ -105,16 +107,29 @@ def evaluate_envelope(filename: str, condition, config, grading, options: Envelo
             records = [columns.point(i) for i in range(len(columns))]
         else:
             results = _evaluate(condition, swept, rows, filename, config, grading, options.progress)
-            records = [_point(condition.name, swept, row, result, options.min_probability)
-                       for row, result in zip(rows, results, strict=True)]  # fmt: skip
+            records = [
+                _point(condition.name, swept, row, result, options.min_probability)
+                for row, result in zip(rows, results, strict=True)
+            ]
         if uncertainty is not None:
-            records = [_uncertain(filename, condition, row, record, config, grading, options)
-                       if record.problem is None else record for row, record in zip(rows, records, strict=True)]
+            records = [
+                _uncertain(filename, condition, row, record, config, grading, options)
+                if record.problem is None
+                else record
+                for row, record in zip(rows, records, strict=True)
+            ]
         parts.append(PointList(records))
     parameters = uncertainty.names if uncertainty else ()
-    return EnvelopeResult(tuple((a.path, a.values) for a in sweep.axes) if sweep else (), parameters,
-                          uncertainty.samples if uncertainty else 0, uncertainty.seed if uncertainty else 0,
-                          Points(parts), source.warning, options.min_probability, options.worst_case)  # fmt: skip
+    return EnvelopeResult(
+        tuple((a.path, a.values) for a in sweep.axes) if sweep else (),
+        parameters,
+        uncertainty.samples if uncertainty else 0,
+        uncertainty.seed if uncertainty else 0,
+        Points(parts),
+        source.warning,
+        options.min_probability,
+        options.worst_case,
+    )
 
 
 def _point(base: str, names, row, result, min_probability: float) -> PointResult:
@@ -245,14 +260,26 @@ def _uncertain(filename, condition, row, point: PointResult, config, grading, op
     probability[ALL_RULES] = Probability(int(all_pass), spec.samples)
     worst = {}
     if options.worst_case:
-        worst = _search(filename, condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config,
-                        grading, options)  # fmt: skip
-    return PointResult(point.name, point.values, point.modes, point.checks, point.level, None, probability, redrawn,
-                       worst, options.min_probability)  # fmt: skip
+        worst = _search(
+            filename, condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config, grading, options
+        )
+    return PointResult(
+        point.name,
+        point.values,
+        point.modes,
+        point.checks,
+        point.level,
+        None,
+        probability,
+        redrawn,
+        worst,
+        options.min_probability,
+    )
 
 
-def _search(filename, condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config, grading,
-            options) -> dict:  # fmt: skip
+def _search(
+    filename, condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config, grading, options
+) -> dict:
     """Per rule with a margin, the least margin over the uncertainty box (differential evolution seeded with the
     worst samples), every evaluation through _check_batch, shared between rules by a cache."""
     bounds = search_bounds(spec, nominal)
@@ -266,8 +293,7 @@ def _search(filename, condition, names, row, spec, nominal, rules, point, keep_m
             if arrays is not None:
                 found = _margin_arrays(*arrays[:3])
             else:
-                found = _margins(_evaluate(condition, names, rows, filename, config, grading, options.progress),
-                                 rules)  # fmt: skip
+                found = _margins(_evaluate(condition, names, rows, filename, config, grading, options.progress), rules)
             for key, values in zip(todo, found, strict=True):
                 cache[key] = values
         return np.array([cache[r] for r in map(tuple, x)])
@@ -284,11 +310,23 @@ def _search(filename, condition, names, row, spec, nominal, rules, point, keep_m
             values = margins(x)[:, j]
             return np.where(np.isfinite(values), values, PENALTY)
 
-        found = worst_case(rule_margin, bounds, init=init if len(init) else None, seed=spec.seed,
-                           maxiter=SEARCH_ITERATIONS, popsize=SEARCH_POPULATION)  # fmt: skip
+        found = worst_case(
+            rule_margin,
+            bounds,
+            init=init if len(init) else None,
+            seed=spec.seed,
+            maxiter=SEARCH_ITERATIONS,
+            popsize=SEARCH_POPULATION,
+        )
         margin = None if found.margin <= -PENALTY / 2 else found.margin
         sampled = found.sampled_margin
-        out[rule] = Worst(margin, check.margin_unit, {n: float(v) for n, v in zip(spec.names, found.x, strict=True)},
-                          found.margin < 0, found.found_by, None if sampled is None or sampled <= -PENALTY / 2
-                          else sampled, found.evaluations)  # fmt: skip
+        out[rule] = Worst(
+            margin,
+            check.margin_unit,
+            {n: float(v) for n, v in zip(spec.names, found.x, strict=True)},
+            found.margin < 0,
+            found.found_by,
+            None if sampled is None or sampled <= -PENALTY / 2 else sampled,
+            found.evaluations,
+        )
     return out

@@ -63,8 +63,14 @@ def search_bounds(spec: UncertaintySpec, nominal: dict) -> list[tuple[float, flo
     return bounds
 
 
-def worst_case(margin: Callable[[np.ndarray], np.ndarray], bounds, init: np.ndarray | None = None, seed: int = 0,
-               maxiter: int = 100, popsize: int = 15) -> WorstCase:
+def worst_case(
+    margin: Callable[[np.ndarray], np.ndarray],
+    bounds,
+    init: np.ndarray | None = None,
+    seed: int = 0,
+    maxiter: int = 100,
+    popsize: int = 15,
+) -> WorstCase:
     """Minimise ``margin`` over ``bounds`` [(lo, hi)] * k.
 
     Parameters
@@ -98,12 +104,24 @@ def worst_case(margin: Callable[[np.ndarray], np.ndarray], bounds, init: np.ndar
     size = max(5, popsize * k)
     seeded = np.empty((0, k)) if init is None else np.clip(np.atleast_2d(np.asarray(init, float)), lo, hi)[:size]
     sampled = float(np.min(stacked(seeded.T))) if len(seeded) else None
-    fill = qmc.scale(qmc.LatinHypercube(d=k, rng=np.random.default_rng(seed)).random(size - len(seeded)), lo, hi) \
-        if size > len(seeded) else np.empty((0, k))  # fmt: skip
+    fill = (
+        qmc.scale(qmc.LatinHypercube(d=k, rng=np.random.default_rng(seed)).random(size - len(seeded)), lo, hi)
+        if size > len(seeded)
+        else np.empty((0, k))
+    )
     population = np.vstack([seeded, fill])
     keywords = {"rng" if "rng" in inspect.signature(differential_evolution).parameters else "seed": seed}
-    result = differential_evolution(stacked, list(zip(lo, hi, strict=True)), init=population, maxiter=maxiter,
-                                    polish=True, updating="deferred", vectorized=True, tol=1e-8, **keywords)
+    result = differential_evolution(
+        stacked,
+        list(zip(lo, hi, strict=True)),
+        init=population,
+        maxiter=maxiter,
+        polish=True,
+        updating="deferred",
+        vectorized=True,
+        tol=1e-8,
+        **keywords,
+    )
     best, x = float(result.fun), np.asarray(result.x, float)
     if sampled is not None and sampled <= best:  # the search never does worse than its seeds
         best, x = sampled, seeded[int(np.argmin(stacked(seeded.T)))]

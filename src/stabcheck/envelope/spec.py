@@ -97,6 +97,7 @@ class Envelope:
     sweep: SweepSpec | None
     uncertainty: UncertaintySpec | None
 
+
 def _whole(check: Checker, value, where: tuple, lo: int, hi: int, what: str) -> int | None:
     if isinstance(value, bool) or not isinstance(value, int):
         check.fail(where, f"expected {what}, a whole number from {lo} to {hi:g}, found {describe(value)}")
@@ -105,6 +106,7 @@ def _whole(check: Checker, value, where: tuple, lo: int, hi: int, what: str) -> 
         check.fail(where, f"expected {what}, a whole number from {lo} to {hi:g}, found {value}")
         return None
     return value
+
 
 def parse_sweep(check: Checker, node, path: tuple, condition: dict, context: Context | None = None) -> SweepSpec | None:
     """The grid of a ``sweep:`` mapping at ``path``; None (with Problems recorded) when invalid."""
@@ -186,8 +188,10 @@ def _axis_spec(check: Checker, value, where: tuple, name: str, context: Context)
         return None
     return _Range(start, stop, steps)
 
-def parse_uncertainty(check: Checker, node, path: tuple, condition: dict,
-                      context: Context | None = None) -> UncertaintySpec | None:  # fmt: skip
+
+def parse_uncertainty(
+    check: Checker, node, path: tuple, condition: dict, context: Context | None = None
+) -> UncertaintySpec | None:
     """The parameters of an ``uncertainty:`` mapping at ``path``; None (Problems recorded) when invalid."""
     context = context or Context()
     if not isinstance(node, dict) or not node:
@@ -228,8 +232,9 @@ def parse_uncertainty(check: Checker, node, path: tuple, condition: dict,
     return UncertaintySpec(samples, seed, tuple(parameters))
 
 
-def _parameter(check: Checker, value, where: tuple, name: str, nominal: float | None,
-               context: Context) -> Parameter | None:  # fmt: skip
+def _parameter(
+    check: Checker, value, where: tuple, name: str, nominal: float | None, context: Context
+) -> Parameter | None:
     spec = check.mapping(value, where, PARAMETER_KEYS)
     if spec is None:
         return None
@@ -242,13 +247,15 @@ def _parameter(check: Checker, value, where: tuple, name: str, nominal: float | 
         return None
     form = forms[0]
     default = "normal" if form == "sigma" else "uniform"
-    distribution = check.text(spec["distribution"], (*where, "distribution"), DISTRIBUTIONS) \
-        if "distribution" in spec else default  # fmt: skip
+    distribution = (
+        check.text(spec["distribution"], (*where, "distribution"), DISTRIBUTIONS) if "distribution" in spec else default
+    )
     if distribution is None:
         return None
     if form == "sigma" and distribution != "normal":
-        check.fail((*where, "distribution"),
-                   "sigma describes a normal distribution; for uniform give relative or from/to")
+        check.fail(
+            (*where, "distribution"), "sigma describes a normal distribution; for uniform give relative or from/to"
+        )
         return None
     if form in ("from", "to"):
         return _range_parameter(check, spec, where, name, distribution, context)
@@ -259,8 +266,10 @@ def _parameter(check: Checker, value, where: tuple, name: str, nominal: float | 
         check.fail((*where, form), f"{name} has no value written in the condition to vary about; give from/to")
         return None
     if form == "relative" and nominal == 0:
-        check.fail((*where, form), f"the nominal {name} is 0, so a relative uncertainty is zero; "
-                                   "give sigma (normal) or from/to (uniform)")  # fmt: skip
+        check.fail(
+            (*where, form),
+            f"the nominal {name} is 0, so a relative uncertainty is zero; give sigma (normal) or from/to (uniform)",
+        )
         return None
     if name in POSITIVE and form == "relative" and distribution == "uniform" and amount >= 1:
         check.fail((*where, form), f"{name} must stay positive: relative must be < 1, found {amount:g}")
@@ -270,11 +279,13 @@ def _parameter(check: Checker, value, where: tuple, name: str, nominal: float | 
     return Parameter(name, distribution, sigma=amount)
 
 
-def _range_parameter(check: Checker, spec: dict, where: tuple, name: str, distribution: str,
-                     context: Context) -> Parameter | None:  # fmt: skip
+def _range_parameter(
+    check: Checker, spec: dict, where: tuple, name: str, distribution: str, context: Context
+) -> Parameter | None:
     if distribution != "uniform":
-        check.fail((*where, "distribution"),
-                   "a from/to range is uniform; for a normal distribution give sigma or relative")
+        check.fail(
+            (*where, "distribution"), "a from/to range is uniform; for a normal distribution give sigma or relative"
+        )
         return None
     if "from" not in spec or "to" not in spec:
         check.fail(where, "a range needs both from and to")
@@ -295,23 +306,32 @@ def parse_envelope(check: Checker, condition: dict, path: tuple, context: Contex
     sweep = None
     if "sweep" in condition:
         sweep = parse_sweep(check, condition["sweep"], (*path, "sweep"), condition, context)
-    uncertainty = parse_uncertainty(check, condition["uncertainty"], (*path, "uncertainty"), condition, context) \
-        if "uncertainty" in condition else None  # fmt: skip
+    uncertainty = (
+        parse_uncertainty(check, condition["uncertainty"], (*path, "uncertainty"), condition, context)
+        if "uncertainty" in condition
+        else None
+    )
     swept = sweep.names if sweep else ()
     uncertain = uncertainty.names if uncertainty else ()
     for name in uncertain:
         clash = [s for s in swept if s in (name, SAME_QUANTITY.get(name))]
         if clash:
-            check.fail((*path, "uncertainty", name),
-                       f"{name} is swept ({clash[0]}); a path is swept or uncertain, not both")
+            check.fail(
+                (*path, "uncertainty", name), f"{name} is swept ({clash[0]}); a path is swept or uncertain, not both"
+            )
     written = [k for key in ("sweep", "uncertainty") if isinstance(condition.get(key), dict) for k in condition[key]]
     varied = (*swept, *uncertain, *(k for k in written if isinstance(k, str)))  # the CL check also on invalid keys
     trim = list(dict.fromkeys(p for p in varied if p in TRIM_PATHS))
     if "CL" in condition and trim and "CL" not in varied:
-        check.fail((*path, "CL"), f"a trim CL is written, but {trim[0]} is varied and the level-flight CL "
-                                  "changes with it; remove CL (it is then recomputed at each point) or vary CL too")
+        check.fail(
+            (*path, "CL"),
+            f"a trim CL is written, but {trim[0]} is varied and the level-flight CL "
+            "changes with it; remove CL (it is then recomputed at each point) or vary CL too",
+        )
     if sweep and uncertainty and sweep.size * uncertainty.samples > MAX_CONDITIONS:
-        check.fail((*path, "uncertainty", "samples"),
-                   f"{sweep.size} grid points x {uncertainty.samples} samples = {sweep.size * uncertainty.samples:.3g} "
-                   f"conditions; at most {MAX_CONDITIONS:.0e} in one run")  # fmt: skip
+        check.fail(
+            (*path, "uncertainty", "samples"),
+            f"{sweep.size} grid points x {uncertainty.samples} samples = {sweep.size * uncertainty.samples:.3g} "
+            f"conditions; at most {MAX_CONDITIONS:.0e} in one run",
+        )
     return Envelope(sweep, uncertainty)

@@ -95,8 +95,9 @@ def load_text(text: str, filename: str = "<text>") -> Aircraft:
     aircraft = _aircraft(check, document.data, Path(filename).parent)
     if check.problems or aircraft is None:
         raise InputError(filename, check.problems or [Problem("not an aircraft file")])
-    return Aircraft(aircraft["name"], aircraft["units"], aircraft["conditions"], aircraft["source"], filename,
-                    aircraft["class"])
+    return Aircraft(
+        aircraft["name"], aircraft["units"], aircraft["conditions"], aircraft["source"], filename, aircraft["class"]
+    )
 
 
 def _aircraft(check: Checker, data, base: Path) -> dict | None:
@@ -104,8 +105,11 @@ def _aircraft(check: Checker, data, base: Path) -> dict | None:
         check.fail((), f"expected a mapping of aircraft keys (stabcheck: 1, aircraft: ...), found {describe(data)}")
         return None
     conditions = data.get("conditions")  # reference may be omitted when every condition names an AVL .st file
-    every_avl = isinstance(conditions, list) and bool(conditions) and all(isinstance(c, dict) and "avl" in c
-                                                                          for c in conditions)  # fmt: skip
+    every_avl = (
+        isinstance(conditions, list)
+        and bool(conditions)
+        and all(isinstance(c, dict) and "avl" in c for c in conditions)
+    )
     required = ("stabcheck", "aircraft", *(() if every_avl else ("reference",)), "mass", "conditions")
     top = check.mapping(data, (), TOP_KEYS, required)
     if top is None:
@@ -123,20 +127,27 @@ def _aircraft(check: Checker, data, base: Path) -> dict | None:
     conditions = top.get("conditions")
     if not isinstance(conditions, list) or not conditions:
         if "conditions" in top:
-            check.fail(("conditions",),
-                       f"expected a list of one or more flight conditions, found {describe(conditions)}")
+            check.fail(
+                ("conditions",), f"expected a list of one or more flight conditions, found {describe(conditions)}"
+            )
         return None
     built = [_condition(check, item, i, units or "SI", ref, mass, base) for i, item in enumerate(conditions)]
     aircraft_class = check.text(top["class"], ("class",), CLASSES) if "class" in top else None
-    return {"name": name, "units": units, "source": source, "conditions": tuple(c for c in built if c),
-            "class": aircraft_class}  # fmt: skip
+    return {
+        "name": name,
+        "units": units,
+        "source": source,
+        "conditions": tuple(c for c in built if c),
+        "class": aircraft_class,
+    }
 
 
 def _mass_block(check: Checker, value, path: tuple, required: bool, base: Path) -> dict:
     """The block's numbers, and under ``avl`` the avl.MassFile it names (None when that could not be read)."""
     block = check.mapping(value, path, MASS_KEYS) or {}
-    out = {k: check.number(v, path + (k,), positive=(k != "E")) for k, v in block.items()
-           if k in MASS_KEYS and k != "avl"}  # fmt: skip
+    out = {
+        k: check.number(v, path + (k,), positive=(k != "E")) for k, v in block.items() if k in MASS_KEYS and k != "avl"
+    }
     if "avl" in block:
         from stabcheck.io import avl  # imported only for a file that names AVL files
 
@@ -184,9 +195,12 @@ def _condition(check: Checker, item, index: int, units: str, ref: dict, base_mas
     blocks = [b for b in BLOCKS if b in cond]
     if st is not None:
         if blocks not in ([], [COEFFICIENTS]):
-            check.fail(path + ("avl",), "avl: gives the condition's coefficients; give no derivatives or "
-                                        "concise block with it (keys to override AVL's go in a coefficients "
-                                        "block)")  # fmt: skip
+            check.fail(
+                path + ("avl",),
+                "avl: gives the condition's coefficients; give no derivatives or "
+                "concise block with it (keys to override AVL's go in a coefficients "
+                "block)",
+            )
             return None
         blocks = [COEFFICIENTS]
     if len(blocks) != 1:
@@ -221,8 +235,13 @@ def _condition(check: Checker, item, index: int, units: str, ref: dict, base_mas
     if m is None or ref.get("S") is None or check.problems or name is None or axes is None:
         return None  # an invalid name or axes has its problem recorded
     density_path = path + (("rho",) if "rho" in cond else ("altitude",))
-    keys = {"V": (V, path + ("V",)), "rho": (rho, density_path), "S": (ref["S"], ("reference", "S")),
-            "m": (m, where.get("m", where.get("W"))), "g": (g, path + ("g",) if "g" in cond else None)}  # fmt: skip
+    keys = {
+        "V": (V, path + ("V",)),
+        "rho": (rho, density_path),
+        "S": (ref["S"], ("reference", "S")),
+        "m": (m, where.get("m", where.get("W"))),
+        "g": (g, path + ("g",) if "g" in cond else None),
+    }
     if lon is not None:
         keys.update(c=(ref["c"], ("reference", "c")), B=(B, where.get("B")))
     if lat is not None:
@@ -235,18 +254,45 @@ def _condition(check: Checker, item, index: int, units: str, ref: dict, base_mas
         CL = 2 * m * g * math.cos(gamma0) / (rho * V * V * ref["S"])
     inputs = forms.Inputs(m, A, B, C, E, V, rho, ref["S"], ref.get("c"), ref.get("b"), CL, bool(options.get("primed")))
     lon, lat = forms.FORMS[block].to_dimensional(lon, lat, inputs)
-    values = {"V": V, "rho": rho, "altitude": cond.get("altitude"), "m": m, "A": A, "B": B, "C": C, "S": ref["S"],
-              "c": ref.get("c"), "b": ref.get("b"), "g": g, "gamma0": gamma0_deg, "CL": CL if CL_given else None,
-              "paths": {**where, "V": path + ("V",), "rho": density_path, "altitude": density_path,
-                        "CL": path + ("CL",)}}  # fmt: skip
+    values = {
+        "V": V,
+        "rho": rho,
+        "altitude": cond.get("altitude"),
+        "m": m,
+        "A": A,
+        "B": B,
+        "C": C,
+        "S": ref["S"],
+        "c": ref.get("c"),
+        "b": ref.get("b"),
+        "g": g,
+        "gamma0": gamma0_deg,
+        "CL": CL if CL_given else None,
+        "paths": {**where, "V": path + ("V",), "rho": density_path, "altitude": density_path, "CL": path + ("CL",)},
+    }
     warnings = plausibility.condition_warnings(path, units, values, block, written, check.document.mark)
     return FlightCondition(
-        name=name, V=V, rho=rho, g=g, CL=CL, alpha0=alpha0, gamma0=gamma0, axes=axes,
-        mass=Mass(m, A, B, C, E), reference=Reference(ref["S"], ref.get("c"), ref.get("b")),
-        longitudinal=lon, lateral=lat, line=check.document.mark(path)[0], CL_given=CL_given,
-        category=category, CLa=CLa, envelope=envelope, avl=None if st is None else avl_links.summary_of(st, layers),
-        warnings=warnings, marks=written_marks(check, path + (block,), block, written),
-    )  # fmt: skip
+        name=name,
+        V=V,
+        rho=rho,
+        g=g,
+        CL=CL,
+        alpha0=alpha0,
+        gamma0=gamma0,
+        axes=axes,
+        mass=Mass(m, A, B, C, E),
+        reference=Reference(ref["S"], ref.get("c"), ref.get("b")),
+        longitudinal=lon,
+        lateral=lat,
+        line=check.document.mark(path)[0],
+        CL_given=CL_given,
+        category=category,
+        CLa=CLa,
+        envelope=envelope,
+        avl=None if st is None else avl_links.summary_of(st, layers),
+        warnings=warnings,
+        marks=written_marks(check, path + (block,), block, written),
+    )
 
 
 def point_condition(condition: FlightCondition, names, row, filename: str = "<text>") -> FlightCondition:
@@ -265,8 +311,9 @@ def point_condition(condition: FlightCondition, names, row, filename: str = "<te
     return point
 
 
-def _flying_qualities(check: Checker, cond: dict, path: tuple, block: str,
-                      lon: dict | None) -> tuple[str | None, float | None]:
+def _flying_qualities(
+    check: Checker, cond: dict, path: tuple, block: str, lon: dict | None
+) -> tuple[str | None, float | None]:
     """The condition's flight-phase ``category`` and lift-curve slope ``CLa`` [1/rad], when given."""
     category = check.text(cond["category"], path + ("category",), CATEGORIES) if "category" in cond else None
     lift_slope = None

@@ -74,14 +74,18 @@ def _mass_file_values(check: Checker, file: MassFile, units: str, st, axes: str 
     values = {k: totals[k] for k in ("m", "A", "B", "C", "E")}
     if axes == "stability":
         if st is None:
-            check.fail(path, f"the inertias of {file.filename} are body-axis values: a stability-axis condition "
-                             "needs the trim incidence to rotate them; name the condition's AVL .st file with "
-                             "`avl:`, or use axes: body, or give A, C and E in the condition's mass block")  # fmt: skip
+            check.fail(
+                path,
+                f"the inertias of {file.filename} are body-axis values: a stability-axis condition "
+                "needs the trim incidence to rotate them; name the condition's AVL .st file with "
+                "`avl:`, or use axes: body, or give A, C and E in the condition's mass block",
+            )
         else:
             from stabcheck.io import avl
 
-            values["A"], values["C"], values["E"] = avl.inertia_in_stability_axes(values["A"], values["C"],
-                                                                                  values["E"], st.alpha)  # fmt: skip
+            values["A"], values["C"], values["E"] = avl.inertia_in_stability_axes(
+                values["A"], values["C"], values["E"], st.alpha
+            )
     return values
 
 
@@ -110,9 +114,12 @@ def coefficients_of(check: Checker, cond: dict, path: tuple, st) -> dict | None:
     (lon_required, _), (lat_required, _), _ = BLOCK_KEYS[COEFFICIENTS]
     missing = avl.missing_coefficients(st, set(given), lon_required + lat_required)
     for key in missing:
-        check.fail(path + ("avl",), f"{st.filename} gives no {key} (AVL writes no speed derivatives, and "
-                                    f"versions before 3.4 no CDa): add `{key}:` to the condition's coefficients "
-                                    "block")  # fmt: skip
+        check.fail(
+            path + ("avl",),
+            f"{st.filename} gives no {key} (AVL writes no speed derivatives, and "
+            f"versions before 3.4 no CDa): add `{key}:` to the condition's coefficients "
+            "block",
+        )
     return None if missing else {**st.coefficients, **given}
 
 
@@ -120,5 +127,12 @@ def summary_of(st, layers: list) -> dict:
     """What the report keeps of the AVL files: their names, AVL's trim Alpha [deg] and Mach, neutral point,
     spiral ratio and control derivatives (per degree; not used by the rules)."""
     files = [layer["avl"].filename for layer, _ in layers if layer.get("avl") is not None]
-    return {"st": st.filename, "mass": files[-1] if files else None, "alpha_deg": st.alpha, "mach": st.mach,
-            "neutral_point": st.neutral_point, "spiral_ratio": st.spiral_ratio, "controls": st.controls}  # fmt: skip
+    return {
+        "st": st.filename,
+        "mass": files[-1] if files else None,
+        "alpha_deg": st.alpha,
+        "mach": st.mach,
+        "neutral_point": st.neutral_point,
+        "spiral_ratio": st.spiral_ratio,
+        "controls": st.controls,
+    }

@@ -44,7 +44,10 @@ def _motion(check: Checker, numbers: dict, path: tuple, motion: str, required, o
         return None
     missing = [k for k in required if k not in numbers and beta_for.get(k) not in numbers]
     if missing:
-        check.fail(path, f"incomplete {motion} derivatives: missing {', '.join(missing)} "
-                         f"(give all of {', '.join(required)}, or no {motion} derivatives)")  # fmt: skip
+        check.fail(
+            path,
+            f"incomplete {motion} derivatives: missing {', '.join(missing)} "
+            f"(give all of {', '.join(required)}, or no {motion} derivatives)",
+        )
         return None
     return {k: numbers[k] for k in given}

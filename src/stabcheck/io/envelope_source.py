@@ -34,11 +34,15 @@ class EnvelopeSource:
     base: Path = Path(".")  # the aircraft file's folder, where its AVL files are
 
 
-def envelope_source(check: Checker, cond: dict, path: tuple, units: str, ref: dict, base_mass: dict,
-                    base: Path) -> EnvelopeSource:
+def envelope_source(
+    check: Checker, cond: dict, path: tuple, units: str, ref: dict, base_mass: dict, base: Path
+) -> EnvelopeSource:
     """The EnvelopeSource of the condition ``cond`` at ``path`` (``("conditions", i)``); problems go to ``check``."""
     envelope = parse_envelope(check, cond, path, Context(units, base_mass, ref, BLOCK_KEYS))
-    names = (*(envelope.sweep.names if envelope.sweep else ()),
-             *(envelope.uncertainty.names if envelope.uncertainty else ()))  # fmt: skip
-    return EnvelopeSource(envelope, held_derivatives_warning(cond, names), cond, path[1], units, ref, base_mass,
-                          check.document, base)  # fmt: skip
+    names = (
+        *(envelope.sweep.names if envelope.sweep else ()),
+        *(envelope.uncertainty.names if envelope.uncertainty else ()),
+    )
+    return EnvelopeSource(
+        envelope, held_derivatives_warning(cond, names), cond, path[1], units, ref, base_mass, check.document, base
+    )

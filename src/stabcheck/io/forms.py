@@ -149,18 +149,21 @@ class Inputs:
 
 
 def _from_derivatives(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[dict | None, dict | None]:
-    return (None if lon is None else dimensional_longitudinal(lon),
-            None if lat is None else dimensional_lateral(lat))  # fmt: skip
+    return (None if lon is None else dimensional_longitudinal(lon), None if lat is None else dimensional_lateral(lat))
 
 
 def _from_concise(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[dict | None, dict | None]:
-    return (None if lon is None else concise_longitudinal(lon, x.m, x.B),
-            None if lat is None else concise_lateral(lat, x.m, x.A, x.C, x.E, x.V, x.primed))
+    return (
+        None if lon is None else concise_longitudinal(lon, x.m, x.B),
+        None if lat is None else concise_lateral(lat, x.m, x.A, x.C, x.E, x.V, x.primed),
+    )
 
 
 def _from_coefficients(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[dict | None, dict | None]:
-    return (None if lon is None else coefficients_longitudinal(lon, x.rho, x.V, x.S, x.c, x.CL),
-            None if lat is None else coefficients_lateral(lat, x.rho, x.V, x.S, x.b))
+    return (
+        None if lon is None else coefficients_longitudinal(lon, x.rho, x.V, x.S, x.c, x.CL),
+        None if lat is None else coefficients_lateral(lat, x.rho, x.V, x.S, x.b),
+    )
 
 
 @record(frozen=True)

@@ -73,14 +73,23 @@ def condition_warnings(path: tuple, units: str, values: dict, block: str, given:
 def _per_degree(co: dict, path: tuple, warn) -> None:
     CLa, Cma, Cmq, Clb, Cnb = (co.get(k) for k in ("CLa", "Cma", "Cmq", "Clb", "Cnb"))
     if CLa is not None and abs(CLa) < MIN_CLA:
-        warn(path + ("CLa",), f"CLa = {CLa:g} /rad is far below any wing's lift-curve slope (2 to 6.3 /rad): "
-                              f"is it per degree? (per radian it would be {math.degrees(CLa):.3g})")  # fmt: skip
+        warn(
+            path + ("CLa",),
+            f"CLa = {CLa:g} /rad is far below any wing's lift-curve slope (2 to 6.3 /rad): "
+            f"is it per degree? (per radian it would be {math.degrees(CLa):.3g})",
+        )
     if Cma is not None and Cmq is not None and Cma != 0 and abs(Cmq) < CMQ_OVER_CMA * abs(Cma):
-        warn(path + ("Cmq",), f"Cmq = {Cmq:g} is tiny beside Cma = {Cma:g} (pitch damping is usually 3 to 30 "
-                              "times the static stability): is Cmq per degree?")  # fmt: skip
+        warn(
+            path + ("Cmq",),
+            f"Cmq = {Cmq:g} is tiny beside Cma = {Cma:g} (pitch damping is usually 3 to 30 "
+            "times the static stability): is Cmq per degree?",
+        )
     if Clb is not None and Cnb is not None and abs(Clb) < MIN_LATERAL_STATIC and abs(Cnb) < MIN_LATERAL_STATIC:
-        warn(path + ("Clb",), f"Clb = {Clb:g} and Cnb = {Cnb:g} are both below {MIN_LATERAL_STATIC} /rad in "
-                              "magnitude (usual: 0.05 to 0.2 /rad): are they per degree?")  # fmt: skip
+        warn(
+            path + ("Clb",),
+            f"Clb = {Clb:g} and Cnb = {Cnb:g} are both below {MIN_LATERAL_STATIC} /rad in "
+            "magnitude (usual: 0.05 to 0.2 /rad): are they per degree?",
+        )
 
 
 def _lift(v: dict, where: dict, warn) -> None:
@@ -88,41 +97,63 @@ def _lift(v: dict, where: dict, warn) -> None:
         return
     level = 2 * v["m"] * v["g"] / (v["rho"] * v["V"] ** 2 * v["S"])
     if math.isfinite(level) and level > 0 and abs(v["CL"] - level) > CL_TOLERANCE * level:
-        warn(where["CL"], f"CL = {v['CL']:g} is {abs(v['CL'] / level - 1):.0%} away from the level-flight "
-                          f"CL = 2 m g/(ρ V² S) = {level:.3g} that the weight, speed and density imply: "
-                          "check m or W, V, rho or altitude, S and the file's units")  # fmt: skip
+        warn(
+            where["CL"],
+            f"CL = {v['CL']:g} is {abs(v['CL'] / level - 1):.0%} away from the level-flight "
+            f"CL = 2 m g/(ρ V² S) = {level:.3g} that the weight, speed and density imply: "
+            "check m or W, V, rho or altitude, S and the file's units",
+        )
 
 
 def _atmosphere(v: dict, units: str, where: dict, length: float, warn) -> None:
     if v["altitude"] is None and v["rho"] > MAX_RHO[units]:
         other = "slug/ft³ (units: imperial)" if units == "SI" else "kg/m³ (units: SI)"
         unit = "kg/m³" if units == "SI" else "slug/ft³"
-        warn(where["rho"], f"rho = {v['rho']:g} {unit} is denser than any air an aircraft flies in "
-                           f"(at most {MAX_RHO[units]:g} {unit}): is it in {other}?")  # fmt: skip
-    if units == "SI" and v["altitude"] is not None and v["altitude"] > MAX_ALTITUDE_SUBSONIC_M \
-            and v["V"] < SUBSONIC_M_S:  # fmt: skip
-        warn(where["altitude"], f"altitude = {v['altitude']:g} m at a subsonic V = {v['V']:g} m/s is above any "
-                                "aircraft's ceiling in SI units: is this in feet? (set units: imperial or convert)")
+        warn(
+            where["rho"],
+            f"rho = {v['rho']:g} {unit} is denser than any air an aircraft flies in "
+            f"(at most {MAX_RHO[units]:g} {unit}): is it in {other}?",
+        )
+    if (
+        units == "SI"
+        and v["altitude"] is not None
+        and v["altitude"] > MAX_ALTITUDE_SUBSONIC_M
+        and v["V"] < SUBSONIC_M_S
+    ):
+        warn(
+            where["altitude"],
+            f"altitude = {v['altitude']:g} m at a subsonic V = {v['V']:g} m/s is above any "
+            "aircraft's ceiling in SI units: is this in feet? (set units: imperial or convert)",
+        )
 
 
 def _ranges(v: dict, units: str, where: dict, length: float, mass_unit: float, warn) -> None:
     speed_unit, m_unit = ("ft/s", "slug") if units == "imperial" else ("m/s", "kg")
     V = v["V"] * length
     if not SPEED_RANGE_M_S[0] <= V <= SPEED_RANGE_M_S[1]:
-        warn(where["V"], f"V = {v['V']:g} {speed_unit} is outside any aircraft's speed range "
-                         f"({SPEED_RANGE_M_S[0]:g} to {SPEED_RANGE_M_S[1]:g} m/s): check the value and the units")
+        warn(
+            where["V"],
+            f"V = {v['V']:g} {speed_unit} is outside any aircraft's speed range "
+            f"({SPEED_RANGE_M_S[0]:g} to {SPEED_RANGE_M_S[1]:g} m/s): check the value and the units",
+        )
     m = v["m"] * mass_unit
     if not MASS_RANGE_KG[0] <= m <= MASS_RANGE_KG[1]:
         shown = "W" if "W" in where else "m"
-        warn(where.get("W", where.get("m")), f"{shown} gives m = {v['m']:.4g} {m_unit}, outside any aircraft's "
-                                             f"mass ({MASS_RANGE_KG[0]:g} to {MASS_RANGE_KG[1]:g} kg): check the "
-                                             "value, the units and whether W (weight) was meant")  # fmt: skip
+        warn(
+            where.get("W", where.get("m")),
+            f"{shown} gives m = {v['m']:.4g} {m_unit}, outside any aircraft's "
+            f"mass ({MASS_RANGE_KG[0]:g} to {MASS_RANGE_KG[1]:g} kg): check the "
+            "value, the units and whether W (weight) was meant",
+        )
     for key, ref in (("A", "b"), ("B", "c"), ("C", "b")):
         inertia, reference = v.get(key), v.get(ref)
         if not inertia or not reference or key not in where:
             continue
         ratio = math.sqrt(inertia / v["m"]) / reference
         if not GYRATION_RANGE[0] <= ratio <= GYRATION_RANGE[1]:
-            warn(where[key], f"{key} = {inertia:g} gives a radius of gyration sqrt({key}/m) of {ratio:.3g} {ref}, "
-                             f"outside any aircraft's ({GYRATION_RANGE[0]:g} to {GYRATION_RANGE[1]:g} {ref}): "
-                             "check the value and the units (slug ft² or kg m²)")  # fmt: skip
+            warn(
+                where[key],
+                f"{key} = {inertia:g} gives a radius of gyration sqrt({key}/m) of {ratio:.3g} {ref}, "
+                f"outside any aircraft's ({GYRATION_RANGE[0]:g} to {GYRATION_RANGE[1]:g} {ref}): "
+                "check the value and the units (slug ft² or kg m²)",
+            )

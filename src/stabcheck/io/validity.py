@@ -19,8 +19,15 @@ SINGULAR_INERTIA = 1e-9
 DEGENERATE_EXPONENT = 250
 # The stability-axis derivative each sign warning is about -> the coefficient key that sets it (SPEC 2.1).
 _BETA_OF = {v: beta for beta, v in forms.SIDESLIP_FORMS.items()}
-COEFFICIENT_OF = {"Xu": ("CDu", "CD"), "Zw": ("CLa",), "Mw": ("Cma",), "Mq": ("Cmq",), "Nv": ("Cnb",),
-                  "Lp": ("Clp",), "Nr": ("Cnr",)}  # fmt: skip
+COEFFICIENT_OF = {
+    "Xu": ("CDu", "CD"),
+    "Zw": ("CLa",),
+    "Mw": ("Cma",),
+    "Mq": ("Cmq",),
+    "Nv": ("Cnb",),
+    "Lp": ("Clp",),
+    "Nr": ("Cnr",),
+}
 
 
 def check_inertia(check: Checker, path: tuple, A: float, C: float, E: float, where: dict, overridden: bool) -> None:
@@ -40,8 +47,10 @@ def physics_defined(check: Checker, path: tuple, keys: dict) -> bool:
     value = {k: v for k, (v, _p) in keys.items()}
     for key, number in value.items():  # m = W/g can underflow to 0 although W > 0
         if not (number > 0 and math.isfinite(number)):
-            check.fail(keys[key][1] or path, f"gives {key} = {number:g}: the physics is undefined; check the value "
-                                             "and the file's units")  # fmt: skip
+            check.fail(
+                keys[key][1] or path,
+                f"gives {key} = {number:g}: the physics is undefined; check the value and the file's units",
+            )
             return False
     # formula -> (numerator keys, denominator keys), each key once per power
     groups = {
@@ -51,26 +60,33 @@ def physics_defined(check: Checker, path: tuple, keys: dict) -> bool:
         "CL = 2 m g/(rho V^2 S)": (("m", "g"), ("rho", "V", "V", "S")),
     }
     if "c" in value:
-        groups.update({
-            "rho V S c^2": (("rho", "V", "S", "c", "c"), ()),
-            "mu_c = m/(rho S c)": (("m",), ("rho", "S", "c")),
-            "B/(m c^2)": (("B",), ("m", "c", "c")),
-        })  # fmt: skip
+        groups.update(
+            {
+                "rho V S c^2": (("rho", "V", "S", "c", "c"), ()),
+                "mu_c = m/(rho S c)": (("m",), ("rho", "S", "c")),
+                "B/(m c^2)": (("B",), ("m", "c", "c")),
+            }
+        )
     if "b" in value:
-        groups.update({
-            "rho V S b^2": (("rho", "V", "S", "b", "b"), ()),
-            "mu_s = m/(rho S b)": (("m",), ("rho", "S", "b")),
-            "A/(m b^2)": (("A",), ("m", "b", "b")),
-            "C/(m b^2)": (("C",), ("m", "b", "b")),
-        })  # fmt: skip
+        groups.update(
+            {
+                "rho V S b^2": (("rho", "V", "S", "b", "b"), ()),
+                "mu_s = m/(rho S b)": (("m",), ("rho", "S", "b")),
+                "A/(m b^2)": (("A",), ("m", "b", "b")),
+                "C/(m b^2)": (("C",), ("m", "b", "b")),
+            }
+        )
     for formula, (over, under) in groups.items():
         exponent = sum(math.log10(value[k]) for k in over) - sum(math.log10(value[k]) for k in under)
         if -DEGENERATE_EXPONENT < exponent < DEGENERATE_EXPONENT:
             continue
         culprit = max(set(over + under), key=lambda k: abs(math.log10(value[k])))
         verb = "overflow" if exponent > 0 else "underflow to zero"
-        check.fail(keys[culprit][1] or path, f"{value[culprit]:g} makes {formula} {verb} (about 1e{exponent:.0f}); "
-                                             "the physics is undefined: check the value and the file's units")
+        check.fail(
+            keys[culprit][1] or path,
+            f"{value[culprit]:g} makes {formula} {verb} (about 1e{exponent:.0f}); "
+            "the physics is undefined: check the value and the file's units",
+        )
         return False
     return True
 

@@ -112,9 +112,12 @@ class Document:
 
 
 # How each tag is named and what it takes, for the message on a tagged scalar that does not match its form.
-_TAG_WORDS = {_NULL: ("!!null", "null, Null, NULL, ~ or nothing"), _BOOL: ("!!bool", "only true or false"),
-              _INT: ("!!int", "an integer (decimal, 0o octal or 0x hexadecimal)"),
-              _FLOAT: ("!!float", "a number (for example 2.47e7, 12, .inf or .nan)")}  # fmt: skip
+_TAG_WORDS = {
+    _NULL: ("!!null", "null, Null, NULL, ~ or nothing"),
+    _BOOL: ("!!bool", "only true or false"),
+    _INT: ("!!int", "an integer (decimal, 0o octal or 0x hexadecimal)"),
+    _FLOAT: ("!!float", "a number (for example 2.47e7, 12, .inf or .nan)"),
+}
 
 
 def _check_tagged(node: ScalarNode) -> None:
@@ -129,8 +132,11 @@ def _check_tagged(node: ScalarNode) -> None:
     if form.match(node.value) or (node.tag == _FLOAT and _FORMS[_INT].match(node.value)):
         return
     word, expected = _TAG_WORDS[node.tag]
-    raise YamlError(f"{word} {node.value!r} is not valid YAML 1.2: {word} takes {expected}",
-                    node.start_mark.line + 1, node.start_mark.column + 1)  # fmt: skip
+    raise YamlError(
+        f"{word} {node.value!r} is not valid YAML 1.2: {word} takes {expected}",
+        node.start_mark.line + 1,
+        node.start_mark.column + 1,
+    )
 
 
 def _scalar(node: ScalarNode):
@@ -236,12 +242,14 @@ def _expanded_size(node, memo: dict, depth: int = 0) -> int:
     key = id(node)
     if key in memo:
         if memo[key] is None:  # reached again while being counted: an alias to an enclosing node
-            raise YamlError("a YAML alias refers to a node that contains it", node.start_mark.line + 1,
-                            node.start_mark.column + 1)  # fmt: skip
+            raise YamlError(
+                "a YAML alias refers to a node that contains it", node.start_mark.line + 1, node.start_mark.column + 1
+            )
         return memo[key]
     if depth > MAX_DEPTH:
-        raise YamlError(f"document nested more than {MAX_DEPTH} levels deep", node.start_mark.line + 1,
-                        node.start_mark.column + 1)  # fmt: skip
+        raise YamlError(
+            f"document nested more than {MAX_DEPTH} levels deep", node.start_mark.line + 1, node.start_mark.column + 1
+        )
     memo[key] = None
     size = 1
     if isinstance(node, SequenceNode):
@@ -278,8 +286,11 @@ def load(text: str) -> Document:
     if node is None:
         raise YamlError("the file is empty", 1, 1)
     if _expanded_size(node, {}) > MAX_NODES:
-        raise YamlError(f"document too large: more than {MAX_NODES} values with aliases expanded",
-                        node.start_mark.line + 1, node.start_mark.column + 1)  # fmt: skip
+        raise YamlError(
+            f"document too large: more than {MAX_NODES} values with aliases expanded",
+            node.start_mark.line + 1,
+            node.start_mark.column + 1,
+        )
     converter = _Converter()
     converter.marks[()] = (node.start_mark.line + 1, node.start_mark.column + 1)
     data = converter.convert(node, ())

@@ -113,12 +113,18 @@ def _asymptotic_view(arrays: dict | None, i: int) -> AsymptoticResult:
         return AsymptoticResult(None, reason=arrays["reason"] or asymptotic.UNDEFINED)
     frequency = _optional(arrays["frequency"][i])
     reason = None if frequency is not None or not arrays["formula"] else arrays["reason"]
-    return AsymptoticResult(characteristics_row(arrays["chars"], i), frequency, _optional(arrays["damping"][i]),
-                            _optional(arrays["error"][i]), reason)  # fmt: skip
+    return AsymptoticResult(
+        characteristics_row(arrays["chars"], i),
+        frequency,
+        _optional(arrays["damping"][i]),
+        _optional(arrays["error"][i]),
+        reason,
+    )
 
 
-def _mode_views(sa: stack.StackAnalysis, motion: MotionStack, i: int, V: float, length: float,
-                assignment: Assignment) -> dict:
+def _mode_views(
+    sa: stack.StackAnalysis, motion: MotionStack, i: int, V: float, length: float, assignment: Assignment
+) -> dict:
     """ModeResult per mode of one motion in row i, with identification, ambiguity and shape."""
     out = {}
     names = MODES_OF[motion.motion]
@@ -132,9 +138,16 @@ def _mode_views(sa: stack.StackAnalysis, motion: MotionStack, i: int, V: float, 
             governing = max(indices, key=lambda k: (roots[k].imag > 0, roots[k].real))
             shape = shapes.mode_shape(name, roots[governing], vectors[:, governing], motion.motion, V, length)
         note = assignment.notes.get(name) or (None if indices else assignment.note)
-        out[name] = ModeResult(name, exact, _asymptotic_view(motion.asymptotic.get(name), i),
-                               assignment.identification.get(name, "unidentified"), indices, note,
-                               assignment.ambiguous.get(name, ()), shape)  # fmt: skip
+        out[name] = ModeResult(
+            name,
+            exact,
+            _asymptotic_view(motion.asymptotic.get(name), i),
+            assignment.identification.get(name, "unidentified"),
+            indices,
+            note,
+            assignment.ambiguous.get(name, ()),
+            shape,
+        )
     return out
 
 
@@ -149,7 +162,7 @@ def condition_view(sa: stack.StackAnalysis, i: int) -> ConditionAnalysis:
     for motion_name, keys, _extra, length in (
         (LONGITUDINAL, stack.LONGITUDINAL_PARAMETERS, ("B",), c.reference.c),
         (LATERAL, stack.LATERAL_PARAMETERS, ("A", "C", "E"), c.reference.b),
-    ):  # fmt: skip
+    ):
         motion = sa.motions.get(motion_name)
         if motion is None or not motion.present[i]:
             motions[motion_name] = None
@@ -161,19 +174,23 @@ def condition_view(sa: stack.StackAnalysis, i: int) -> ConditionAnalysis:
         nd.update({k: float(sa.nondimensional[k][i]) for k in keys})
         assignment = motion.assignment.assignment(i)
         vectors = None if motion.vectors is None else motion.vectors[i]
-        motions[motion_name] = MotionResult(tuple(complex(z) for z in motion.roots[i]), vectors,
-                                            assignment.unidentified, assignment.note)  # fmt: skip
+        motions[motion_name] = MotionResult(
+            tuple(complex(z) for z in motion.roots[i]), vectors, assignment.unidentified, assignment.note
+        )
         modes.update(_mode_views(sa, motion, i, c.V, length, assignment))
     warnings = []
     if ROLL_SPIRAL in modes and modes[ROLL_SPIRAL].exact is not None:
-        warnings.append(InputWarning("roll–spiral oscillation present: roll-subsidence-stable and "
-                                     "spiral-time-to-double judge the coupled pair (SPEC 1.6)"))
+        warnings.append(
+            InputWarning(
+                "roll–spiral oscillation present: roll-subsidence-stable and "
+                "spiral-time-to-double judge the coupled pair (SPEC 1.6)"
+            )
+        )
     warnings.extend(c.warnings)
     for key, sign, text in SIGN_WARNINGS:
         if key in stability and stability[key] * sign > 0:
             warnings.append(_sign_warning(c, key, text, stability[key]))
-    return ConditionAnalysis(c, t_star, nd, stability, modes, motions[LONGITUDINAL], motions[LATERAL],
-                             tuple(warnings))  # fmt: skip
+    return ConditionAnalysis(c, t_star, nd, stability, modes, motions[LONGITUDINAL], motions[LATERAL], tuple(warnings))
 
 
 def analyse(condition: FlightCondition) -> ConditionAnalysis:

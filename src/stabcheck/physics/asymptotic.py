@@ -158,8 +158,9 @@ def asymptotic_arrays(roots_nd, t_star, exact: dict | None, omega=None, zeta=Non
     if exact is not None:
         e, k = exact["eigenvalues"], exact["count"]
         # target: the exact root with the largest (Im, Re), the first on a tie
-        take_second = (k >= 2) & ((e[:, 1].imag > e[:, 0].imag) | ((e[:, 1].imag == e[:, 0].imag)
-                                                                   & (e[:, 1].real > e[:, 0].real)))  # fmt: skip
+        take_second = (k >= 2) & (
+            (e[:, 1].imag > e[:, 0].imag) | ((e[:, 1].imag == e[:, 0].imag) & (e[:, 1].real > e[:, 0].real))
+        )
         target = np.where(take_second, e[:, 1], e[:, 0])
         a, m = chars["eigenvalues"], chars["count"]
         with np.errstate(invalid="ignore"):
@@ -177,5 +178,12 @@ def asymptotic_arrays(roots_nd, t_star, exact: dict | None, omega=None, zeta=Non
     frequency = np.where(np.isfinite(frequency), frequency, np.nan)
     damping = np.where(np.isfinite(damping), damping, np.nan)
     # reason shown: undefined roots; or a formula's frequency that is not defined
-    return {"defined": defined, "chars": chars, "frequency": frequency, "damping": damping, "error": error,
-            "formula": omega is not None, "reason": reason}  # fmt: skip
+    return {
+        "defined": defined,
+        "chars": chars,
+        "frequency": frequency,
+        "damping": damping,
+        "error": error,
+        "formula": omega is not None,
+        "reason": reason,
+    }

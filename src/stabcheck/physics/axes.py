@@ -16,8 +16,23 @@ from __future__ import annotations
 import numpy as np
 
 # the order of the keys returned (the order of the stability-axis values in the reports)
-LONGITUDINAL_ORDER = ("Xu", "Xw", "Zu", "Zw", "Xudot", "Xwdot", "Zudot", "Zwdot", "Mu", "Mw", "Mudot", "Mwdot",
-                      "Xq", "Zq", "Mq")  # fmt: skip
+LONGITUDINAL_ORDER = (
+    "Xu",
+    "Xw",
+    "Zu",
+    "Zw",
+    "Xudot",
+    "Xwdot",
+    "Zudot",
+    "Zwdot",
+    "Mu",
+    "Mw",
+    "Mudot",
+    "Mwdot",
+    "Xq",
+    "Zq",
+    "Mq",
+)
 LATERAL_ORDER = ("Yv", "Yp", "Yr", "Lv", "Nv", "Lp", "Lr", "Np", "Nr")
 
 

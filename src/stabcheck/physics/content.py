@@ -33,9 +33,11 @@ CONTENT_WINDOWS = {
 # Content order between modes: (fraction, modes that must have more, modes that must have less).
 CONTENT_ORDER = {
     LONGITUDINAL: (("speed", (PHUGOID,), (SHORT_PERIOD,)),),
-    LATERAL: (("sideslip", (DUTCH_ROLL,), (ROLL_SUBSIDENCE, SPIRAL, ROLL_SPIRAL)),
-              ("yaw", (SPIRAL,), (ROLL_SUBSIDENCE,))),
-}  # fmt: skip
+    LATERAL: (
+        ("sideslip", (DUTCH_ROLL,), (ROLL_SUBSIDENCE, SPIRAL, ROLL_SPIRAL)),
+        ("yaw", (SPIRAL,), (ROLL_SUBSIDENCE,)),
+    ),
+}
 
 
 def content_stack(vectors: np.ndarray, motion: str) -> dict:

@@ -94,13 +94,19 @@ def _cofactors_of_row3(a: list, lam_re: np.ndarray, lam_im: np.ndarray) -> list:
     def entry(r: int, c: int):
         return diagonal[r] if r == c else (a[r][c], None)
 
-    minor = {(p, q): _sub(_mul(entry(0, p), entry(1, q)), _mul(entry(0, q), entry(1, p)))
-             for p in range(4) for q in range(p + 1, 4)}  # fmt: skip
+    minor = {
+        (p, q): _sub(_mul(entry(0, p), entry(1, q)), _mul(entry(0, q), entry(1, p)))
+        for p in range(4)
+        for q in range(p + 1, 4)
+    }
     out = []
     for k in range(4):
         c0, c1, c2 = (c for c in range(4) if c != k)
-        first, second, third = _mul(entry(2, c0), minor[c1, c2]), _mul(entry(2, c1), minor[c0, c2]), \
-            _mul(entry(2, c2), minor[c0, c1])  # fmt: skip
+        first, second, third = (
+            _mul(entry(2, c0), minor[c1, c2]),
+            _mul(entry(2, c1), minor[c0, c2]),
+            _mul(entry(2, c2), minor[c0, c1]),
+        )
         if k % 2:  # (-1)^(3+k) = +1
             out.append(_add(_sub(first, second), third))
         else:  # -det = second - first - third
@@ -129,8 +135,9 @@ def _unit(column: list) -> tuple[list, list, np.ndarray]:
     return ur, ui, length
 
 
-def _accepted(a: list, lam_re: np.ndarray, lam_im: np.ndarray, scale: np.ndarray, vr: list, vi: list,
-              length: np.ndarray) -> np.ndarray:  # fmt: skip
+def _accepted(
+    a: list, lam_re: np.ndarray, lam_im: np.ndarray, scale: np.ndarray, vr: list, vi: list, length: np.ndarray
+) -> np.ndarray:
     """(N,) True where ||adj col|| = ``length`` >= TINY s^3 and ||A v - lambda v|| <= RESIDUAL s, with
     s = ``scale`` [1/s] and v = vr + i vi (4 states) of unit norm (NaN compares False: not accepted)."""
     total = np.zeros(lam_re.shape)

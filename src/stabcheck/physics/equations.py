@@ -47,18 +47,22 @@ def longitudinal_matrices(d: dict, m, B, U0, W0, theta0, g):
     B q' - Mu' u' - Mw' w' = Mu u + Mw w + Mq q;   theta' = q
     """
     zero, one = np.zeros_like(np.asarray(m, float)), np.ones_like(np.asarray(m, float))
-    mass = _matrix([
-        [m - d["Xudot"], -d["Xwdot"], zero, zero],
-        [-d["Zudot"], m - d["Zwdot"], zero, zero],
-        [-d["Mudot"], -d["Mwdot"], B, zero],
-        [zero, zero, zero, one],
-    ])  # fmt: skip
-    stiffness = _matrix([
-        [d["Xu"], d["Xw"], d["Xq"] - m * W0, -m * g * np.cos(theta0)],
-        [d["Zu"], d["Zw"], d["Zq"] + m * U0, -m * g * np.sin(theta0)],
-        [d["Mu"], d["Mw"], d["Mq"], zero],
-        [zero, zero, one, zero],
-    ])  # fmt: skip
+    mass = _matrix(
+        [
+            [m - d["Xudot"], -d["Xwdot"], zero, zero],
+            [-d["Zudot"], m - d["Zwdot"], zero, zero],
+            [-d["Mudot"], -d["Mwdot"], B, zero],
+            [zero, zero, zero, one],
+        ]
+    )
+    stiffness = _matrix(
+        [
+            [d["Xu"], d["Xw"], d["Xq"] - m * W0, -m * g * np.cos(theta0)],
+            [d["Zu"], d["Zw"], d["Zq"] + m * U0, -m * g * np.sin(theta0)],
+            [d["Mu"], d["Mw"], d["Mq"], zero],
+            [zero, zero, one, zero],
+        ]
+    )
     return mass, stiffness
 
 
@@ -79,18 +83,22 @@ def lateral_matrices(d: dict, m, A, C, E, U0, W0, theta0, g):
     phi' = p + r tan(theta0)
     """
     zero, one = np.zeros_like(np.asarray(m, float)), np.ones_like(np.asarray(m, float))
-    mass = _matrix([
-        [m, zero, zero, zero],
-        [zero, A, -E, zero],
-        [zero, -E, C, zero],
-        [zero, zero, zero, one],
-    ])  # fmt: skip
-    stiffness = _matrix([
-        [d["Yv"], d["Yp"] + m * W0, d["Yr"] - m * U0, m * g * np.cos(theta0)],
-        [d["Lv"], d["Lp"], d["Lr"], zero],
-        [d["Nv"], d["Np"], d["Nr"], zero],
-        [zero, one, np.tan(theta0), zero],
-    ])  # fmt: skip
+    mass = _matrix(
+        [
+            [m, zero, zero, zero],
+            [zero, A, -E, zero],
+            [zero, -E, C, zero],
+            [zero, zero, zero, one],
+        ]
+    )
+    stiffness = _matrix(
+        [
+            [d["Yv"], d["Yp"] + m * W0, d["Yr"] - m * U0, m * g * np.cos(theta0)],
+            [d["Lv"], d["Lp"], d["Lr"], zero],
+            [d["Nv"], d["Np"], d["Nr"], zero],
+            [zero, one, np.tan(theta0), zero],
+        ]
+    )
     return mass, stiffness
 
 
@@ -117,16 +125,21 @@ def state_matrix(mass, stiffness):
     mass, stiffness = mass.reshape(-1, 4, 4), stiffness.reshape(-1, 4, 4)
     (a, b, c), (d, e, f), (g, h, i) = [[mass[:, r, k] for k in range(3)] for r in range(3)]
     # cofactors C_rk = (-1)^(r+k) det(M3 without row r and column k); adj(M3)[k][r] = C_rk
-    cof = ((e * i - f * h, f * g - d * i, d * h - e * g),
-           (c * h - b * i, a * i - c * g, b * g - a * h),
-           (b * f - c * e, c * d - a * f, a * e - b * d))  # fmt: skip
+    cof = (
+        (e * i - f * h, f * g - d * i, d * h - e * g),
+        (c * h - b * i, a * i - c * g, b * g - a * h),
+        (b * f - c * e, c * d - a * f, a * e - b * d),
+    )
     out = np.empty(mass.shape)
     with np.errstate(all="ignore"):
         det = a * cof[0][0] + b * cof[0][1] + c * cof[0][2]
         bound = np.sqrt((a * a + b * b + c * c) * (d * d + e * e + f * f) * (g * g + h * h + i * i))
         for r in range(3):
-            out[:, r, :] = (cof[0][r][:, None] * stiffness[:, 0, :] + cof[1][r][:, None] * stiffness[:, 1, :]
-                            + cof[2][r][:, None] * stiffness[:, 2, :]) / det[:, None]  # fmt: skip
+            out[:, r, :] = (
+                cof[0][r][:, None] * stiffness[:, 0, :]
+                + cof[1][r][:, None] * stiffness[:, 1, :]
+                + cof[2][r][:, None] * stiffness[:, 2, :]
+            ) / det[:, None]
     out[:, 3, :] = stiffness[:, 3, :]
     suspect = ~(np.abs(det) > NEAR_SINGULAR * bound)  # NaN included
     if suspect.any():

@@ -52,8 +52,17 @@ from stabcheck.records import record
 from stabcheck.vocabulary import LATERAL, LATERAL_MODES, LONGITUDINAL, LONGITUDINAL_MODES
 
 # Names other modules read from here (the codes and words are physics.mode_codes').
-__all__ = ["BASE", "COUPLED_CODE", "LATERAL_MODES", "LONGITUDINAL_MODES", "MODE_NAMES", "NO_WORD", "WORDS",
-           "StackAssignment", "identify_stack"]  # fmt: skip
+__all__ = [
+    "BASE",
+    "COUPLED_CODE",
+    "LATERAL_MODES",
+    "LONGITUDINAL_MODES",
+    "MODE_NAMES",
+    "NO_WORD",
+    "WORDS",
+    "StackAssignment",
+    "identify_stack",
+]
 
 # Cost weights and margins (dimensionless, in units of one root's relative distance).
 W_CONTENT = 0.5
@@ -121,8 +130,13 @@ def _distances(roots: np.ndarray, targets: np.ndarray) -> np.ndarray:
     return distance if finite.all() else np.where(finite[None, :, :], distance, 1.0)
 
 
-def _mode_summary(roots: np.ndarray, codes: np.ndarray, motion: str, modulus: np.ndarray | None = None,
-                  swings: np.ndarray | None = None) -> np.ndarray:  # fmt: skip
+def _mode_summary(
+    roots: np.ndarray,
+    codes: np.ndarray,
+    motion: str,
+    modulus: np.ndarray | None = None,
+    swings: np.ndarray | None = None,
+) -> np.ndarray:
     """(N, R, base modes, 4): per reading and base mode, (max Re, oscillatory, mean |lambda|, zeta) of its roots.
 
     ``modulus`` (N, 4) |lambda| and ``swings`` (N, 4) |Im| > REAL_TOLERANCE |lambda|, when already known.
@@ -155,8 +169,9 @@ def _verdicts_differ(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return stability | oscillatory | frequency | damping
 
 
-def _reading_costs(tables: dict, g: int, distance: np.ndarray, penalty: np.ndarray | None, extremes: list,
-                   motion: str) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+def _reading_costs(
+    tables: dict, g: int, distance: np.ndarray, penalty: np.ndarray | None, extremes: list, motion: str
+) -> tuple[np.ndarray, np.ndarray]:
     """(valid readings of pattern g, (valid readings, n) costs) of the n conditions given: distance (16, n),
     penalty (28, n) or None, extremes [(low, high) (16, n)] per CONTENT_ORDER entry (rows contiguous, so each
     gather below takes whole rows; the four terms of a reading are added left to right)."""
@@ -202,8 +217,11 @@ def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssig
     n = roots.shape[0]
     if motion == LATERAL:
         t2, t3 = targets[:, 2], targets[:, 3]
-        swap = (np.abs(t2.imag) <= REAL_TOLERANCE * np.abs(t2)) & (np.abs(t3.imag) <= REAL_TOLERANCE * np.abs(t3)) \
-            & (np.abs(t2) < np.abs(t3))  # fmt: skip
+        swap = (
+            (np.abs(t2.imag) <= REAL_TOLERANCE * np.abs(t2))
+            & (np.abs(t3.imag) <= REAL_TOLERANCE * np.abs(t3))
+            & (np.abs(t2) < np.abs(t3))
+        )
         targets[swap, 2], targets[swap, 3] = t3[swap], t2[swap]
     finite = by_columns.all4(np.isfinite(roots.real) & np.isfinite(roots.imag))
     safe = np.where(finite[:, None], roots, 1.0)
@@ -220,8 +238,9 @@ def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssig
     if vectors is not None:
         fractions = content_stack(np.asarray(vectors, complex).reshape(-1, 4, 4), motion)
     penalty = None if fractions is None else penalties(fractions, n).reshape(28, n)  # (4 roots x 7 modes, N)
-    extremes = [(None, None) if fractions is None else subset_extremes(fractions[key])
-                for key, _, _ in CONTENT_ORDER[motion]]  # fmt: skip
+    extremes = [
+        (None, None) if fractions is None else subset_extremes(fractions[key]) for key, _, _ in CONTENT_ORDER[motion]
+    ]
     cost = np.full((n, 24), np.inf)
     for g in range(len(keys)):
         if not tables["valid"][g].any():
@@ -231,10 +250,12 @@ def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssig
             cost[:, valid] = values.T
             continue
         sel = np.flatnonzero(inverse == g)
-        part = [(None if low is None else low[:, sel], None if high is None else high[:, sel])
-                for low, high in extremes]  # fmt: skip
-        valid, values = _reading_costs(tables, g, distance[:, sel], None if penalty is None else penalty[:, sel],
-                                       part, motion)  # fmt: skip
+        part = [
+            (None if low is None else low[:, sel], None if high is None else high[:, sel]) for low, high in extremes
+        ]
+        valid, values = _reading_costs(
+            tables, g, distance[:, sel], None if penalty is None else penalty[:, sel], part, motion
+        )
         cost[np.ix_(sel, valid)] = values.T
     cost[~finite] = np.inf
 
@@ -250,8 +271,9 @@ def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssig
     modulus = np.abs(safe)
     swings = np.abs(safe.imag) > REAL_TOLERANCE * modulus
     best_summary = _mode_summary(safe, chosen[:, None, :], motion, modulus, swings)[:, 0]  # (N, B, 4)
-    near_summary = _mode_summary(safe[rows], pattern_codes[inverse[rows], readings][:, None, :], motion,
-                                 modulus[rows], swings[rows])[:, 0]  # (M, B, 4)  # fmt: skip
+    near_summary = _mode_summary(
+        safe[rows], pattern_codes[inverse[rows], readings][:, None, :], motion, modulus[rows], swings[rows]
+    )[:, 0]  # (M, B, 4)
     verdict = np.zeros((n, 24, len(BASE[motion])), bool)
     near_verdict = _verdicts_differ(near_summary, best_summary[rows])  # (M, B)
     verdict[rows, readings] = near_verdict
@@ -270,5 +292,18 @@ def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssig
     mode = np.where(unidentified[:, None], UNIDENTIFIED, chosen)
     word = words_stack(safe, mode, motion, modulus)
     word[unidentified] = NO_WORD
-    return StackAssignment(motion, roots, mode, word, ambiguous, unidentified, best, best_cost, rival,
-                           rival_cost, cost, inverse, pattern_codes)  # fmt: skip
+    return StackAssignment(
+        motion,
+        roots,
+        mode,
+        word,
+        ambiguous,
+        unidentified,
+        best,
+        best_cost,
+        rival,
+        rival_cost,
+        cost,
+        inverse,
+        pattern_codes,
+    )

@@ -47,7 +47,6 @@ class MotionStack:
     stability_keys: tuple = ()
 
 
-
 def _solve_rows(mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, errors: dict):
     """State matrices M^-1 K of the rows, eigenvalues and eigenvectors (physics.eigenvectors.eig_stack: LAPACK's
     roots, the vectors from them, LAPACK's vectors where those are not accurate); a row that fails gets a benign
@@ -135,7 +134,8 @@ def _phi_over_beta(motion: MotionStack, V: np.ndarray) -> np.ndarray:
     best = np.zeros(len(V), int)
     for k in range(1, 4):
         better = (key_im[:, k] > key_im[np.arange(len(V)), best]) | (
-            (key_im[:, k] == key_im[np.arange(len(V)), best]) & (key_re[:, k] > key_re[np.arange(len(V)), best]))
+            (key_im[:, k] == key_im[np.arange(len(V)), best]) & (key_re[:, k] > key_re[np.arange(len(V)), best])
+        )
         best = np.where(better, k, best)
     vector = np.take_along_axis(motion.vectors, best[:, None, None], axis=2)[:, :, 0]
     v, phi = vector[:, 0], vector[:, 3]
@@ -147,8 +147,9 @@ def _phi_over_beta(motion: MotionStack, V: np.ndarray) -> np.ndarray:
     return np.where(ok, magnitude, np.nan)
 
 
-def analyse_motion(stack: ConditionStack, motion: str, t_star, nd: dict, stability: dict, errors: dict,
-                   keep_vectors: bool) -> tuple[MotionStack, np.ndarray]:
+def analyse_motion(
+    stack: ConditionStack, motion: str, t_star, nd: dict, stability: dict, errors: dict, keep_vectors: bool
+) -> tuple[MotionStack, np.ndarray]:
     n = stack.n
     f = stack.flight
     present = stack.present[motion]
@@ -178,8 +179,7 @@ def analyse_motion(stack: ConditionStack, motion: str, t_star, nd: dict, stabili
         svectors = _rotate(vectors, alpha0, (0, 1))
         ts = pick(t_star)
         ph_roots, ph_omega, ph_zeta = asymptotic.phugoid(p["xu"], p["zu"], CL)
-        sp_roots, sp_omega, sp_zeta = asymptotic.short_period(p["zw"], p["mq"], p["mwdot"], p["mw"], p["mu_c"],
-                                                              p["b_"])  # fmt: skip
+        sp_roots, sp_omega, sp_zeta = asymptotic.short_period(p["zw"], p["mq"], p["mwdot"], p["mw"], p["mu_c"], p["b_"])
         with np.errstate(all="ignore"):
             targets = np.concatenate([ph_roots / ts[:, None], sp_roots / ts[:, None]], axis=1)
         scales = np.stack([1.0 / V, 1.0 / V, c / (2.0 * V), np.ones_like(V)], 1)
@@ -193,15 +193,21 @@ def analyse_motion(stack: ConditionStack, motion: str, t_star, nd: dict, stabili
         dr_roots, dr_omega = asymptotic.dutch_roll(p["nv"], p["mu_s"], p["c_"])
         rs = asymptotic.roll_subsidence(p["lv"], p["lp"], p["nv"], p["np"], p["a_"], p["c_"], CL)
         sm = asymptotic.spiral(p["lv"], p["lp"], p["lr"], p["nv"], p["np"], p["nr"], p["c_"], CL)
-        rsq = asymptotic.roll_spiral_quadratic(p["lv"], p["lp"], p["lr"], p["nv"], p["np"], p["nr"], p["a_"],
-                                               p["c_"], CL)  # fmt: skip
+        rsq = asymptotic.roll_spiral_quadratic(
+            p["lv"], p["lp"], p["lr"], p["nv"], p["np"], p["nr"], p["a_"], p["c_"], CL
+        )
         with np.errstate(all="ignore"):
-            targets = np.concatenate([dr_roots / ts[:, None], rsq[..., :1] / ts[:, None], rsq[..., 1:] / ts[:, None]],
-                                     axis=1)  # fmt: skip
+            targets = np.concatenate(
+                [dr_roots / ts[:, None], rsq[..., :1] / ts[:, None], rsq[..., 1:] / ts[:, None]], axis=1
+            )
         b = pick(f["b"])
         scales = np.stack([1.0 / V, b / (2.0 * V), b / (2.0 * V), np.ones_like(V)], 1)
-        formulas = {DUTCH_ROLL: (dr_roots, dr_omega, None), ROLL_SUBSIDENCE: (rs, None, None),
-                    SPIRAL: (sm, None, None), ROLL_SPIRAL: (rsq, None, None)}  # fmt: skip
+        formulas = {
+            DUTCH_ROLL: (dr_roots, dr_omega, None),
+            ROLL_SUBSIDENCE: (rs, None, None),
+            SPIRAL: (sm, None, None),
+            ROLL_SPIRAL: (rsq, None, None),
+        }
     for k, v in {**ds, **extra}.items():
         stability[k] = _scatter(np.asarray(v, float), rows, n, every)
     for k, v in p.items():
@@ -209,14 +215,24 @@ def analyse_motion(stack: ConditionStack, motion: str, t_star, nd: dict, stabili
     scaled = svectors * scales[:, :, None]
     assignment = identify.identify_stack(motion, values, scaled, targets)
     scale = by_columns.greatest(np.abs(values))  # near-neutral is judged relative to the motion (characteristics.py)
-    exact = characteristics_modes(values, assignment.mode, (*mode_codes.BASE[motion], mode_codes.COUPLED_CODE[motion]),
-                                  scale)  # fmt: skip
+    exact = characteristics_modes(
+        values, assignment.mode, (*mode_codes.BASE[motion], mode_codes.COUPLED_CODE[motion]), scale
+    )
     approx = {}
     for name, (roots_nd, omega, zeta) in formulas.items():
-        approx[name] = asymptotic.asymptotic_arrays(roots_nd, ts, exact[mode_codes.MODE_CODE[name]], omega, zeta,
-                                                    asymptotic.REASONS[name])  # fmt: skip
-    result = MotionStack(motion, present[sel] if every else np.ones(len(rows), bool), values,
-                         vectors, svectors, assignment, exact, approx)  # fmt: skip
+        approx[name] = asymptotic.asymptotic_arrays(
+            roots_nd, ts, exact[mode_codes.MODE_CODE[name]], omega, zeta, asymptotic.REASONS[name]
+        )
+    result = MotionStack(
+        motion,
+        present[sel] if every else np.ones(len(rows), bool),
+        values,
+        vectors,
+        svectors,
+        assignment,
+        exact,
+        approx,
+    )
     result.stability_keys = (*ds, *extra)
     if motion == MOTIONS[1]:
         result.phi_over_beta = _phi_over_beta(result, V)
@@ -251,13 +267,20 @@ def _scatter_tree(x, rows, n):
 
 def _scatter_motion(m: MotionStack, rows: np.ndarray, n: int) -> MotionStack:
     a = m.assignment
-    fields = {k: _scatter_tree(getattr(a, k), rows, n) for k in field_names(a)
-              if k not in ("motion", "pattern_codes")}  # fmt: skip
+    fields = {k: _scatter_tree(getattr(a, k), rows, n) for k in field_names(a) if k not in ("motion", "pattern_codes")}
     fields["pattern_codes"] = a.pattern_codes
     fields["unidentified"][np.setdiff1d(np.arange(n), rows)] = True
     present = np.zeros(n, bool)
     present[rows] = True
-    return MotionStack(m.motion, present, _scatter_tree(m.roots, rows, n), _scatter_tree(m.vectors, rows, n),
-                       _scatter_tree(m.stability_vectors, rows, n), identify.StackAssignment(a.motion, **fields),
-                       _scatter_tree(m.exact, rows, n), _scatter_tree(m.asymptotic, rows, n),
-                       _scatter_tree(m.phi_over_beta, rows, n), m.stability_keys)  # fmt: skip
+    return MotionStack(
+        m.motion,
+        present,
+        _scatter_tree(m.roots, rows, n),
+        _scatter_tree(m.vectors, rows, n),
+        _scatter_tree(m.stability_vectors, rows, n),
+        identify.StackAssignment(a.motion, **fields),
+        _scatter_tree(m.exact, rows, n),
+        _scatter_tree(m.asymptotic, rows, n),
+        _scatter_tree(m.phi_over_beta, rows, n),
+        m.stability_keys,
+    )

@@ -16,8 +16,9 @@ def split_roots(roots) -> tuple[list[tuple[int, int]], list[int]]:
     roots = np.asarray(roots, complex)
     partner = partners(roots[None, :])[0]
     real = [i for i in range(len(roots)) if partner[i] < 0]
-    pairs = [(i, int(partner[i])) if roots[i].imag > 0 else (int(partner[i]), i)
-             for i in range(len(roots)) if partner[i] > i]  # fmt: skip
+    pairs = [
+        (i, int(partner[i])) if roots[i].imag > 0 else (int(partner[i]), i) for i in range(len(roots)) if partner[i] > i
+    ]
     return pairs, real
 
 

@@ -67,9 +67,12 @@ def pattern_tables(patterns: np.ndarray, motion: str) -> dict:
         "coupled": (codes == coupled).any(axis=2),
         "differs": (codes[:, None, :, :] != codes[:, :, None, :]).any(axis=3),
         "content": np.arange(4)[None, None, :] * 7 + codes,
-        "subsets": {(tuple(m), which): (in_modes(codes, m) * BITS).sum(axis=2)
-                    for _, more, less in CONTENT_ORDER[motion] for m, which in ((more, 0), (less, 1))},
-    }  # fmt: skip
+        "subsets": {
+            (tuple(m), which): (in_modes(codes, m) * BITS).sum(axis=2)
+            for _, more, less in CONTENT_ORDER[motion]
+            for m, which in ((more, 0), (less, 1))
+        },
+    }
 
 
 # Flat index root * 4 + slot of every reading's (root, slot) pairs into an (N, 16) distance table: (24, 4).

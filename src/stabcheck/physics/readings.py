@@ -101,9 +101,11 @@ def _assignment_of(stack: StackAssignment, i: int) -> Assignment:
         gap = stack.rival_cost[i] - stack.cost[i]
         for name in names:
             ambiguous[name] = tuple(n for n in names if n != name) or (name,)
-            notes[name] = (f"could not separate two readings that fit about equally (cost {stack.cost[i]:.3g} "
-                           f"and {stack.rival_cost[i]:.3g}, {gap:.2g} < margin {MARGIN:g}) and judge "
-                           f"{_label(name)} differently: ({first}) or ({second})")  # fmt: skip
+            notes[name] = (
+                f"could not separate two readings that fit about equally (cost {stack.cost[i]:.3g} "
+                f"and {stack.rival_cost[i]:.3g}, {gap:.2g} < margin {MARGIN:g}) and judge "
+                f"{_label(name)} differently: ({first}) or ({second})"
+            )
     return Assignment(modes=modes, identification=words, ambiguous=ambiguous, notes=notes)
 
 
@@ -120,7 +122,8 @@ def _word_notes(roots, modes: dict, words: dict, motion: str) -> dict:
             notes[name] = "short period overdamped: two real roots" + (" (divergent)" if divergent else "")
         elif name == DUTCH_ROLL and word in (WORDS[OVERDAMPED], WORDS[DIVERGENT]):
             notes[name] = "Dutch roll split into two real roots: " + (
-                "directional divergence" if divergent else "overdamped")
+                "directional divergence" if divergent else "overdamped"
+            )
         elif name == THIRD_OSCILLATORY:
             notes[name] = "one short-period and one phugoid root have joined into an oscillatory pair"
         elif name == ROLL_SPIRAL:

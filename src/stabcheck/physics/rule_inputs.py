@@ -83,16 +83,18 @@ class RuleInputs:
             chars = m.exact[code]
             found = chars["count"] > 0
             base = code in BASE[m.motion]
-            modes[name] = ModeArrays(m.present & (True if base else found), found, m.assignment.ambiguous[:, code],
-                                     chars)  # fmt: skip
+            modes[name] = ModeArrays(
+                m.present & (True if base else found), found, m.assignment.ambiguous[:, code], chars
+            )
         for name in MOTIONS:
             m = sa.motions.get(name)
             motion[name] = np.zeros(n, bool) if m is None else m.present
             roots[name] = np.full((n, 4), np.nan + 0j) if m is None else m.roots
             root_modes = np.full((n, 4), -1) if m is None else m.assignment.mode
             owner[name] = np.where(root_modes >= 0, to_name[np.clip(root_modes, 0, None)], -1)
-            unidentified[name] = (np.zeros(n, bool) if m is None
-                                  else (m.present & by_columns.any4(np.asarray(root_modes < 0))))  # fmt: skip
+            unidentified[name] = (
+                np.zeros(n, bool) if m is None else (m.present & by_columns.any4(np.asarray(root_modes < 0)))
+            )
         f = sa.stack.flight
         Zw = sa.stability.get("Zw", _nan(n))
         with np.errstate(all="ignore"):
@@ -125,15 +127,20 @@ class RuleInputs:
             for i, r in enumerate(results):
                 if r is not None and r.exact is not None:
                     values = list(r.exact.eigenvalues)[:2]
-                    pair[i, :len(values)] = values
-                    member[i, :len(values)] = True
+                    pair[i, : len(values)] = values
+                    member[i, : len(values)] = True
             chars = characteristics_stack(pair, member)
             for i, r in enumerate(results):  # the objects' own fields are what the rules judge
                 if r is not None and r.exact is not None:
                     e = r.exact
-                    for key, value in (("natural_frequency", e.natural_frequency), ("damping_ratio", e.damping_ratio),
-                                       ("period", e.period), ("time_to_half", e.time_to_half),
-                                       ("time_to_double", e.time_to_double), ("time_constant", e.time_constant)):
+                    for key, value in (
+                        ("natural_frequency", e.natural_frequency),
+                        ("damping_ratio", e.damping_ratio),
+                        ("period", e.period),
+                        ("time_to_half", e.time_to_half),
+                        ("time_to_double", e.time_to_double),
+                        ("time_constant", e.time_constant),
+                    ):
                         chars[key][i] = np.nan if value is None else value
                     chars["oscillatory"][i] = e.oscillatory
                     chars["sigma"][i] = e.max_real_part
@@ -152,7 +159,7 @@ class RuleInputs:
                 if o is None:
                     continue
                 found_roots = tuple(getattr(o, "roots", ()))
-                roots[name][i, :len(found_roots)] = found_roots
+                roots[name][i, : len(found_roots)] = found_roots
                 unidentified[name][i] = bool(getattr(o, "unidentified", ()))
                 for mode_name, result in a.modes.items():
                     if MOTION_OF.get(mode_name) == name:

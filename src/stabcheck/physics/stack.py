@@ -81,8 +81,9 @@ class ConditionStack:
         """A stack from arrays: ``derivatives`` motion -> {key: (N,)} (a motion absent: not given or None),
         ``flight`` the FLIGHT_FIELDS as scalars or (N,) arrays (broadcast)."""
         n = max(np.size(v) for v in [*flight.values(), *(x for d in derivatives.values() if d for x in d.values())])
-        values = {name: np.broadcast_to(np.asarray(flight.get(name, np.nan), float), (n,)).copy()
-                  for name in FLIGHT_FIELDS}  # fmt: skip
+        values = {
+            name: np.broadcast_to(np.asarray(flight.get(name, np.nan), float), (n,)).copy() for name in FLIGHT_FIELDS
+        }
         blocks, present = {}, {}
         for motion in MOTIONS:
             d = derivatives.get(motion)
@@ -104,9 +105,23 @@ class ConditionStack:
         present = {motion: np.zeros(n, bool) for motion in MOTIONS}
         for i, c in enumerate(conditions):
             mass, ref = c.mass, c.reference
-            for name, value in (("V", c.V), ("rho", c.rho), ("g", c.g), ("CL", c.CL), ("alpha0", c.alpha0),
-                                ("gamma0", c.gamma0), ("m", mass.m), ("A", mass.A), ("B", mass.B), ("C", mass.C),
-                                ("E", mass.E), ("S", ref.S), ("c", ref.c), ("b", ref.b), ("CLa", c.CLa)):
+            for name, value in (
+                ("V", c.V),
+                ("rho", c.rho),
+                ("g", c.g),
+                ("CL", c.CL),
+                ("alpha0", c.alpha0),
+                ("gamma0", c.gamma0),
+                ("m", mass.m),
+                ("A", mass.A),
+                ("B", mass.B),
+                ("C", mass.C),
+                ("E", mass.E),
+                ("S", ref.S),
+                ("c", ref.c),
+                ("b", ref.b),
+                ("CLa", c.CLa),
+            ):
                 rows[name].append(np.nan if value is None else value)
             for motion, d in zip(MOTIONS, (c.longitudinal, c.lateral), strict=True):
                 if d is not None:
@@ -117,10 +132,12 @@ class ConditionStack:
 
     def take(self, start: int, stop: int) -> ConditionStack:
         """Rows start:stop, as a stack of their own."""
-        return ConditionStack({k: v[start:stop] for k, v in self.flight.items()},
-                              {k: v[start:stop] for k, v in self.derivatives.items()},
-                              {k: v[start:stop] for k, v in self.present.items()},
-                              None if self.conditions is None else self.conditions[start:stop])  # fmt: skip
+        return ConditionStack(
+            {k: v[start:stop] for k, v in self.flight.items()},
+            {k: v[start:stop] for k, v in self.derivatives.items()},
+            {k: v[start:stop] for k, v in self.present.items()},
+            None if self.conditions is None else self.conditions[start:stop],
+        )
 
     def block(self, motion: str) -> dict:
         """The derivatives of one motion: key -> (N,)."""
@@ -134,14 +151,25 @@ class ConditionStack:
 
         f = {k: float(v[i]) for k, v in self.flight.items()}
         opt = {k: (None if math.isnan(v) else v) for k, v in f.items()}
-        blocks = {m: (dict(zip(KEYS[m], map(float, self.derivatives[m][i]), strict=True)) if self.present[m][i]
-                      else None)
-                  for m in MOTIONS}  # fmt: skip
-        return FlightCondition(f"#{i}", f["V"], f["rho"], f["g"], f["CL"], f["alpha0"], f["gamma0"], "stability",
-                               Mass(f["m"], opt["A"], opt["B"], opt["C"], opt["E"] or 0.0),
-                               Reference(f["S"], opt["c"], opt["b"]), blocks[MOTIONS[0]], blocks[MOTIONS[1]],
-                               CLa=opt["CLa"])  # fmt: skip
-
+        blocks = {
+            m: (dict(zip(KEYS[m], map(float, self.derivatives[m][i]), strict=True)) if self.present[m][i] else None)
+            for m in MOTIONS
+        }
+        return FlightCondition(
+            f"#{i}",
+            f["V"],
+            f["rho"],
+            f["g"],
+            f["CL"],
+            f["alpha0"],
+            f["gamma0"],
+            "stability",
+            Mass(f["m"], opt["A"], opt["B"], opt["C"], opt["E"] or 0.0),
+            Reference(f["S"], opt["c"], opt["b"]),
+            blocks[MOTIONS[0]],
+            blocks[MOTIONS[1]],
+            CLa=opt["CLa"],
+        )
 
 
 @record
@@ -215,8 +243,10 @@ def _non_finite(sa: StackAnalysis) -> dict:
             checks.append(m.present & ~by_columns.all4(np.isfinite(m.roots)))
             names.append("an eigenvalue")
     present = {k: np.ones(n, bool) for k in ("t_star", "CL")}
-    for motion, keys in ((MOTIONS[0], (*LONGITUDINAL_PARAMETERS, *LONGITUDINAL_KEYS, "B")),
-                         (MOTIONS[1], (*LATERAL_PARAMETERS, *LATERAL_KEYS, "A", "C", "E"))):  # fmt: skip
+    for motion, keys in (
+        (MOTIONS[0], (*LONGITUDINAL_PARAMETERS, *LONGITUDINAL_KEYS, "B")),
+        (MOTIONS[1], (*LATERAL_PARAMETERS, *LATERAL_KEYS, "A", "C", "E")),
+    ):
         for k in keys:
             present.setdefault(k, sa.stack.present[motion])
     for name, value in {"t_star": sa.t_star, **sa.nondimensional, **sa.stability}.items():

@@ -55,8 +55,10 @@ def as_json(aircraft) -> dict:
     """Plain JSON values: per condition, per motion, A (rows), state names and units, and the axes."""
     conditions = []
     for n, condition in enumerate(aircraft.conditions, 1):
-        motions = {motion: {"A": A.tolist(), "states": list(names), "units": list(units)}
-                   for motion, (A, names, units) in state_matrices(condition, aircraft.units).items()}  # fmt: skip
+        motions = {
+            motion: {"A": A.tolist(), "states": list(names), "units": list(units)}
+            for motion, (A, names, units) in state_matrices(condition, aircraft.units).items()
+        }
         conditions.append({"number": n, "name": condition.name, "axes": condition.axes, **motions})
     return {"aircraft": aircraft.name, "units": aircraft.units, "equation": "x' = A x", "conditions": conditions}
 

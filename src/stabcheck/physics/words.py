@@ -45,8 +45,11 @@ def words_stack(roots: np.ndarray, mode: np.ndarray, motion: str, modulus: np.nd
     positive = roots.real > 0
     # each pair of roots i < j within NEAR_REPEATED of each other (a mode with exactly two roots is one pair)
     with np.errstate(invalid="ignore"):
-        close = {(i, j): np.abs(roots[:, i] - roots[:, j]) <= NEAR_REPEATED * np.maximum(modulus[:, i], modulus[:, j])
-                 for i in range(4) for j in range(i + 1, 4)}  # fmt: skip
+        close = {
+            (i, j): np.abs(roots[:, i] - roots[:, j]) <= NEAR_REPEATED * np.maximum(modulus[:, i], modulus[:, j])
+            for i in range(4)
+            for j in range(i + 1, 4)
+        }
     for code in (*BASE[motion], coupled):
         member = mode == code
         present = by_columns.any4(member)

@@ -30,11 +30,20 @@ CLOUD_SAMPLES = 2000  # samples re-drawn for a cloud, over all grid points
 
 # The unit of a swept path in the file's units (SPEC section 2): SI, imperial.
 _PATH_UNITS = {
-    "V": ("m/s", "ft/s"), "altitude": ("m", "ft"), "rho": ("kg/m³", "slug/ft³"), "g": ("m/s²", "ft/s²"),
-    "alpha0": ("deg", "deg"), "gamma0": ("deg", "deg"), "CL": ("-", "-"), "mass.m": ("kg", "slug"),
-    "mass.W": ("N", "lbf"), "mass.A": ("kg m²", "slug ft²"), "mass.B": ("kg m²", "slug ft²"),
-    "mass.C": ("kg m²", "slug ft²"), "mass.E": ("kg m²", "slug ft²"),
-}  # fmt: skip
+    "V": ("m/s", "ft/s"),
+    "altitude": ("m", "ft"),
+    "rho": ("kg/m³", "slug/ft³"),
+    "g": ("m/s²", "ft/s²"),
+    "alpha0": ("deg", "deg"),
+    "gamma0": ("deg", "deg"),
+    "CL": ("-", "-"),
+    "mass.m": ("kg", "slug"),
+    "mass.W": ("N", "lbf"),
+    "mass.A": ("kg m²", "slug ft²"),
+    "mass.B": ("kg m²", "slug ft²"),
+    "mass.C": ("kg m²", "slug ft²"),
+    "mass.E": ("kg m²", "slug ft²"),
+}
 
 
 def path_label(path: str, units: str) -> str:
@@ -88,8 +97,14 @@ def sweep_loci(envelope) -> dict:
 
     A point that could not be evaluated (``problem``) or lacks a mode has NaN there (not drawn).
     """
-    per_point = [{name: tuple(mode.exact.eigenvalues) for name, mode in point.modes.items()
-                  if mode.exact is not None and mode.exact.eigenvalues} for point in envelope.points]  # fmt: skip
+    per_point = [
+        {
+            name: tuple(mode.exact.eigenvalues)
+            for name, mode in point.modes.items()
+            if mode.exact is not None and mode.exact.eigenvalues
+        }
+        for point in envelope.points
+    ]
     return _stack_by_mode(per_point)
 
 
@@ -141,8 +156,13 @@ def cloud_roots(filename: str, condition, config=None, grading=None, limit: int 
         if result.failure is not None:
             skipped += 1
             continue
-        per_row.append({name: tuple(mode.exact.eigenvalues) for name, mode in result.modes.items()
-                        if mode.exact is not None and mode.exact.eigenvalues})  # fmt: skip
+        per_row.append(
+            {
+                name: tuple(mode.exact.eigenvalues)
+                for name, mode in result.modes.items()
+                if mode.exact is not None and mode.exact.eigenvalues
+            }
+        )
     return Cloud(_stack_by_mode(per_row), per_point, len(grid), len(built), skipped, spec.seed)
 
 
@@ -161,15 +181,20 @@ def draw_envelope(ax, filename: str, condition_result, units: str, limits: dict,
         from stabcheck.rules import Grading
 
         config = options.get("config")
-        grading = Grading(options.get("aircraft_class"), options.get("category") or condition.category,
-                          config.required_level if config is not None else 1)  # fmt: skip
+        grading = Grading(
+            options.get("aircraft_class"),
+            options.get("category") or condition.category,
+            config.required_level if config is not None else 1,
+        )
         cloud = cloud_roots(filename, condition, config, grading, options.get("cloud_samples") or CLOUD_SAMPLES)
         drawn = poles.cloud_map(ax, cloud.roots, limits)
         n = cloud.samples * cloud.points
         where = "" if cloud.points == 1 else f" at each of {cloud.points} grid points"
-        drawn["caption"] = (f"cloud of {drawn['count']} exact roots: the first {cloud.samples} of the run's "
-                            f"{envelope.samples} samples (seed {cloud.seed}){where}, {n - cloud.skipped} "
-                            "analysed")  # fmt: skip
+        drawn["caption"] = (
+            f"cloud of {drawn['count']} exact roots: the first {cloud.samples} of the run's "
+            f"{envelope.samples} samples (seed {cloud.seed}){where}, {n - cloud.skipped} "
+            "analysed"
+        )
         return {**drawn, "kind": "cloud", "cloud": cloud}
     path, values, label = sweep_colouring(envelope, units, options.get("color_by"))
     drawn = poles.sweep_map(ax, sweep_loci(envelope), values, label, limits)

@@ -40,8 +40,10 @@ def require_contourpy():
     try:
         import contourpy
     except ImportError:
-        raise PlotError("the map's boundaries need contourpy, which comes with matplotlib and is not installed; "
-                        f"install it with: {INSTALL_HINT}") from None  # fmt: skip
+        raise PlotError(
+            "the map's boundaries need contourpy, which comes with matplotlib and is not installed; "
+            f"install it with: {INSTALL_HINT}"
+        ) from None
     return contourpy
 
 
@@ -60,8 +62,10 @@ def check_output(output: str | None, show: bool = False, suffixes=SUFFIXES) -> N
     if output is None and not show:
         raise PlotError("give the picture's file with -o FILE (" + ", ".join(suffixes) + ") or --show")
     if output is not None and Path(output).suffix.lower() not in suffixes:
-        raise PlotError(f"{output}: unknown picture format {Path(output).suffix or '(no suffix)'!r}; "
-                        f"expected one of {', '.join(suffixes)}")  # fmt: skip
+        raise PlotError(
+            f"{output}: unknown picture format {Path(output).suffix or '(no suffix)'!r}; "
+            f"expected one of {', '.join(suffixes)}"
+        )
 
 
 def save(fig, output: str | None, show: bool = False) -> None:
@@ -86,8 +90,9 @@ def checked_files(paths, options: dict, profile: str | None = None):
     from stabcheck.api import check
 
     config = options.get("config") if profile is None else None
-    results = check(paths, profile or options.get("profile"), config, options.get("aircraft_class"),
-                    options.get("category")).files  # fmt: skip
+    results = check(
+        paths, profile or options.get("profile"), config, options.get("aircraft_class"), options.get("category")
+    ).files
     errors = [r for r in results if r.error is not None]
     if errors:
         raise PlotError("\n".join(str(r.error) for r in errors))
@@ -95,5 +100,5 @@ def checked_files(paths, options: dict, profile: str | None = None):
 
 
 def figure_title(result, condition) -> str:
-    """"AIRCRAFT — CONDITION": the title of a condition's picture."""
+    """ "AIRCRAFT — CONDITION": the title of a condition's picture."""
     return f"{result.aircraft.name} — {condition.analysis.condition.name}"

@@ -19,8 +19,9 @@ def drawn_limits(condition_result, limits: dict) -> dict:
     return {**limits, **{rule: float(limit) for rule, limit in used.items()}}
 
 
-NO_FIGURES = (f"The pole maps are not drawn: they need matplotlib, which is not installed "
-              f"(install it with: {INSTALL_HINT}).")  # fmt: skip
+NO_FIGURES = (
+    f"The pole maps are not drawn: they need matplotlib, which is not installed (install it with: {INSTALL_HINT})."
+)
 
 
 def html_report(results, profile: str = "notes", options: dict | None = None) -> str:
@@ -70,9 +71,18 @@ def envelope_figure(result, condition_result, limits: dict, options: dict) -> di
     fig = new_figure((7.0, 4.0), dpi=options.get("dpi", 80))
     ax = fig.subplots()
     config = options.get("config")
-    drawn = draw_envelope(ax, result.path, condition_result, result.aircraft.units, limits,
-                          {"config": config, "aircraft_class": result.aircraft.aircraft_class,
-                           "cloud_samples": options.get("cloud_samples", HTML_CLOUD_SAMPLES)})  # fmt: skip
+    drawn = draw_envelope(
+        ax,
+        result.path,
+        condition_result,
+        result.aircraft.units,
+        limits,
+        {
+            "config": config,
+            "aircraft_class": result.aircraft.aircraft_class,
+            "cloud_samples": options.get("cloud_samples", HTML_CLOUD_SAMPLES),
+        },
+    )
     if drawn["kind"] == "cloud":
         for collection in drawn["collections"].values():
             collection.set_rasterized(True)

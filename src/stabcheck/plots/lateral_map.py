@@ -95,22 +95,31 @@ def region(dutch_sigma: float, spiral_lambda: float) -> str:
 # Lateral coefficient -> (dimensional derivative, power n of b, factor): the derivative is
 # factor x (rho V S / 2) x b^n x the coefficient (io/forms.coefficients_lateral; Etkin & Reid 1996 Table 4.5).
 COEFFICIENT_DERIVATIVES = {
-    "CYb": ("Yv", 0, 1.0), "CYp": ("Yp", 1, 0.5), "CYr": ("Yr", 1, 0.5),
-    "Clb": ("Lv", 1, 1.0), "Clp": ("Lp", 2, 0.5), "Clr": ("Lr", 2, 0.5),
-    "Cnb": ("Nv", 1, 1.0), "Cnp": ("Np", 2, 0.5), "Cnr": ("Nr", 2, 0.5),
-}  # fmt: skip
+    "CYb": ("Yv", 0, 1.0),
+    "CYp": ("Yp", 1, 0.5),
+    "CYr": ("Yr", 1, 0.5),
+    "Clb": ("Lv", 1, 1.0),
+    "Clp": ("Lp", 2, 0.5),
+    "Clr": ("Lr", 2, 0.5),
+    "Cnb": ("Nv", 1, 1.0),
+    "Cnp": ("Np", 2, 0.5),
+    "Cnr": ("Nr", 2, 0.5),
+}
 
 
 def coefficients_of(condition) -> dict:
     """The lateral coefficients [-] a coefficients block gave, from the condition's dimensional derivatives:
     the inverse of io/forms.coefficients_lateral at the condition's rho, V, S, b (exact to rounding)."""
     h = condition.rho * condition.V * condition.reference.S / 2
-    return {coefficient: condition.lateral[derivative] / (h * half * condition.reference.b**power)
-            for coefficient, (derivative, power, half) in COEFFICIENT_DERIVATIVES.items()}  # fmt: skip
+    return {
+        coefficient: condition.lateral[derivative] / (h * half * condition.reference.b**power)
+        for coefficient, (derivative, power, half) in COEFFICIENT_DERIVATIVES.items()
+    }
 
 
-def lateral_stack(condition, x_key: str, y_key: str, x_values, y_values, coefficients: bool = False,
-                  density_ratio: float = 1.0):  # fmt: skip
+def lateral_stack(
+    condition, x_key: str, y_key: str, x_values, y_values, coefficients: bool = False, density_ratio: float = 1.0
+):
     """A physics.stack.ConditionStack of the condition's lateral motion, one row per (x, y) value.
 
     ``coefficients`` False: ``x_key``, ``y_key`` are lateral derivatives (vocabulary.LATERAL_KEYS) set to the
@@ -128,23 +137,40 @@ def lateral_stack(condition, x_key: str, y_key: str, x_values, y_values, coeffic
     rho = c.rho * density_ratio
     if coefficients:
         base = coefficients_of(c)
-        rows = [coefficients_lateral({**base, x_key: xi, y_key: yi}, rho, c.V, ref.S, ref.b)
-                for xi, yi in zip(x, y, strict=True)]  # fmt: skip
+        rows = [
+            coefficients_lateral({**base, x_key: xi, y_key: yi}, rho, c.V, ref.S, ref.b)
+            for xi, yi in zip(x, y, strict=True)
+        ]
         lateral = {k: np.array([row[k] for row in rows]) for k in LATERAL_KEYS}
     else:
         if density_ratio != 1.0:
             raise ValueError("dimensional derivatives are held as written: density_ratio must be 1")
         lateral = {k: np.full(x.shape, float(v)) for k, v in c.lateral.items()}
         lateral[x_key], lateral[y_key] = x.copy(), y.copy()
-    flight = {"V": c.V, "rho": rho, "g": c.g, "CL": c.CL, "alpha0": c.alpha0, "gamma0": c.gamma0, "m": mass.m,
-              "A": mass.A, "B": mass.B, "C": mass.C, "E": mass.E, "S": ref.S, "c": ref.c, "b": ref.b,
-              "CLa": c.CLa}  # fmt: skip
+    flight = {
+        "V": c.V,
+        "rho": rho,
+        "g": c.g,
+        "CL": c.CL,
+        "alpha0": c.alpha0,
+        "gamma0": c.gamma0,
+        "m": mass.m,
+        "A": mass.A,
+        "B": mass.B,
+        "C": mass.C,
+        "E": mass.E,
+        "S": ref.S,
+        "c": ref.c,
+        "b": ref.b,
+        "CLa": c.CLa,
+    }
     flight = {k: (np.nan if v is None else v) for k, v in flight.items()}
     return ConditionStack.from_arrays({LATERAL: lateral}, **flight)
 
 
-def stack_evaluator(condition, x_key: str = "Nv", y_key: str = "Lv", coefficients: bool = False,
-                    density_ratio: float = 1.0, config=None):  # fmt: skip
+def stack_evaluator(
+    condition, x_key: str = "Nv", y_key: str = "Lv", coefficients: bool = False, density_ratio: float = 1.0, config=None
+):
     """``evaluate(x_grid, y_grid) -> (dutch_sigma, spiral_lambda)`` [1/s] for ``lateral_grid``, through the
     stacked engine: the grid as one ConditionStack (``lateral_stack``), engine.evaluate_stack, and the real
     parts of the modes as the engine names them (physics.identify: the same naming as every check).
@@ -162,12 +188,16 @@ def stack_evaluator(condition, x_key: str = "Nv", y_key: str = "Lv", coefficient
 
     def evaluate(x_grid, y_grid):
         shape = np.shape(x_grid)
-        stack = lateral_stack(condition, x_key, y_key, x_grid, np.broadcast_to(y_grid, shape), coefficients,
-                              density_ratio)  # fmt: skip
+        stack = lateral_stack(
+            condition, x_key, y_key, x_grid, np.broadcast_to(y_grid, shape), coefficients, density_ratio
+        )
         modes = engine.evaluate_stack(stack, config).modes
         dutch = np.where(modes[DUTCH_ROLL]["found"], modes[DUTCH_ROLL]["sigma"], np.nan)
-        spiral = np.where(modes[SPIRAL]["found"], modes[SPIRAL]["sigma"],
-                          np.where(modes[ROLL_SPIRAL]["found"], modes[ROLL_SPIRAL]["sigma"], np.nan))  # fmt: skip
+        spiral = np.where(
+            modes[SPIRAL]["found"],
+            modes[SPIRAL]["sigma"],
+            np.where(modes[ROLL_SPIRAL]["found"], modes[ROLL_SPIRAL]["sigma"], np.nan),
+        )
         return dutch.reshape(shape), spiral.reshape(shape)
 
     return evaluate
@@ -191,8 +221,9 @@ def default_ranges(x0: float, y0: float, evaluate, factor: float = 3.0, steps: i
     return x_range, y_range
 
 
-def draw_lateral_map(ax, grids: list, point: tuple, x_label: str, y_label: str, spiral_limit: float = 20.0,
-                     negate_y: bool = True) -> dict:  # fmt: skip
+def draw_lateral_map(
+    ax, grids: list, point: tuple, x_label: str, y_label: str, spiral_limit: float = 20.0, negate_y: bool = True
+) -> dict:
     """Draw the notes' Fig. 5 from one grid per altitude: boundaries, labelled regions, the aircraft.
 
     Parameters
@@ -221,8 +252,9 @@ def draw_lateral_map(ax, grids: list, point: tuple, x_label: str, y_label: str, 
             legend = f"{name}{suffix}"
             first = legend not in labels
             labels[legend] = True
-            ax.plot(xy[:, 0], sign * xy[:, 1], color=colour, linestyle=style, linewidth=1.4,
-                    label=legend if first else None)  # fmt: skip
+            ax.plot(
+                xy[:, 0], sign * xy[:, 1], color=colour, linestyle=style, linewidth=1.4, label=legend if first else None
+            )
             drawn.append(boundary)
     # Region labels at the grid cell deepest inside each region of the first grid.
     _, grid0 = grids[0]
@@ -238,12 +270,35 @@ def draw_lateral_map(ax, grids: list, point: tuple, x_label: str, y_label: str, 
         depth = ndimage.distance_transform_edt(np.pad(inside, 1, constant_values=False))[1:-1, 1:-1]
         row, column = np.unravel_index(np.argmax(depth), depth.shape)
         placed[label] = (float(x_grid[row, column]), float(y_grid[row, column]))
-        ax.text(x_grid[row, column], sign * y_grid[row, column], label, ha="center", va="center", fontsize=8,
-                bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "0.7", "alpha": 0.85})  # fmt: skip
-    ax.contourf(grid0.x, sign * grid0.y, (grid0.dutch_sigma > 0).astype(float) - (grid0.spiral_lambda > 0),
-                levels=[-1.5, -0.5, 0.5, 1.5], colors=["#dde8f5", "white", "#f5dddd"], alpha=0.8, zorder=0)  # fmt: skip
-    ax.plot([point[0]], [sign * point[1]], marker="*", markersize=13, color="black", markerfacecolor="gold",
-            linestyle="none", label="aircraft", zorder=5)  # fmt: skip
+        ax.text(
+            x_grid[row, column],
+            sign * y_grid[row, column],
+            label,
+            ha="center",
+            va="center",
+            fontsize=8,
+            bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "0.7", "alpha": 0.85},
+        )
+    ax.contourf(
+        grid0.x,
+        sign * grid0.y,
+        (grid0.dutch_sigma > 0).astype(float) - (grid0.spiral_lambda > 0),
+        levels=[-1.5, -0.5, 0.5, 1.5],
+        colors=["#dde8f5", "white", "#f5dddd"],
+        alpha=0.8,
+        zorder=0,
+    )
+    ax.plot(
+        [point[0]],
+        [sign * point[1]],
+        marker="*",
+        markersize=13,
+        color="black",
+        markerfacecolor="gold",
+        linestyle="none",
+        label="aircraft",
+        zorder=5,
+    )
     ax.set_xlim(grid0.x.min(), grid0.x.max())
     ax.set_ylim(*sorted((sign * grid0.y.min(), sign * grid0.y.max())))
     ax.set_xlabel(x_label)

@@ -32,8 +32,9 @@ def map_axes(condition, block: str | None, x: str | None, y: str | None) -> tupl
     derivative at the condition's density.
     """
     coefficients = block == "coefficients"
-    default_x, default_y = ("coefficients.Cnb", "coefficients.Clb") if coefficients else ("derivatives.Nv",
-                                                                                         "derivatives.Lv")
+    default_x, default_y = (
+        ("coefficients.Cnb", "coefficients.Clb") if coefficients else ("derivatives.Nv", "derivatives.Lv")
+    )
     out = []
     for path in (x or default_x, y or default_y):
         head, _, key = path.rpartition(".")
@@ -44,9 +45,11 @@ def map_axes(condition, block: str | None, x: str | None, y: str | None) -> tupl
         elif head in ("derivatives", "") and key in condition.lateral:
             out.append((path, key, 1.0))
         else:
-            raise PlotError(f"--x/--y {path!r}: the map takes a lateral derivative "
-                            f"(derivatives.{{{','.join(condition.lateral)}}}) or, for a coefficients block, "
-                            f"coefficients.{{{','.join(COEFFICIENT_DERIVATIVES)}}}")  # fmt: skip
+            raise PlotError(
+                f"--x/--y {path!r}: the map takes a lateral derivative "
+                f"(derivatives.{{{','.join(condition.lateral)}}}) or, for a coefficients block, "
+                f"coefficients.{{{','.join(COEFFICIENT_DERIVATIVES)}}}"
+            )
     (x_path, x_key, x_scale), (y_path, y_key, y_scale) = out
     return x_path, y_path, x_key, y_key, x_scale, y_scale
 
@@ -96,9 +99,11 @@ def lateral_map_data(path: str, options: dict, evaluator=None) -> tuple:
     altitudes = options.get("altitudes") or [None]
     grids = []
     if altitudes != [None] and block != "coefficients":  # once per condition, as SPEC section 5 asks
-        print(f"stabcheck: {path}: warning: the {block} block is held as written at every altitude (SPEC section 5), "
-              "so its boundaries do not move and are drawn once; write coefficients to see them move",
-              file=sys.stderr)  # fmt: skip
+        print(
+            f"stabcheck: {path}: warning: the {block} block is held as written at every altitude (SPEC section 5), "
+            "so its boundaries do not move and are drawn once; write coefficients to see them move",
+            file=sys.stderr,
+        )
         altitudes = [None]
     for altitude in altitudes:
         ratio = 1.0
@@ -109,10 +114,17 @@ def lateral_map_data(path: str, options: dict, evaluator=None) -> tuple:
         grid = lm.lateral_grid(evaluate, np.linspace(x_low, x_high, steps), np.linspace(y_low, y_high, steps))
         grids.append((altitude, grid))
     records = [b for altitude, grid in grids for b in lm.boundaries(grid, altitude, spiral_limit)]
-    data = {"aircraft": result.aircraft.name, "condition": condition.name, "units": result.aircraft.units,
-            "x": x_path, "y": y_path,
-            "x_range": list(map(float, x_range)), "y_range": list(map(float, y_range)),
-            "point": [float(point[0]), float(point[1])], "boundaries": records}  # fmt: skip
+    data = {
+        "aircraft": result.aircraft.name,
+        "condition": condition.name,
+        "units": result.aircraft.units,
+        "x": x_path,
+        "y": y_path,
+        "x_range": list(map(float, x_range)),
+        "y_range": list(map(float, y_range)),
+        "point": [float(point[0]), float(point[1])],
+        "boundaries": records,
+    }
     return grids, data, spiral_limit
 
 
@@ -149,8 +161,14 @@ def map_files(paths, output: str | None = None, options: dict | None = None, eva
         fig = new_figure((8, 5), options.get("show", False), options.get("dpi", 100))
         ax = fig.subplots()
         units = data["units"]
-        lm.draw_lateral_map(ax, grids, tuple(data["point"]), axis_label(data["x"], units),
-                            axis_label(data["y"], units, negate=True), spiral_limit)  # fmt: skip
+        lm.draw_lateral_map(
+            ax,
+            grids,
+            tuple(data["point"]),
+            axis_label(data["x"], units),
+            axis_label(data["y"], units, negate=True),
+            spiral_limit,
+        )
         ax.set_title(f"{data['aircraft']} — {data['condition']}: lateral stability (notes Fig. 5)", fontsize=10)
         save(fig, output, options.get("show", False))
     except PlotError as exc:
@@ -166,8 +184,12 @@ def axis_label(path: str, units: str, negate: bool = False) -> str:
     = ft lbf s or N m s; Yp, Yr [force/(rad/s)] = lbf s or N s.
     """
     key = path.rpartition(".")[2]
-    meaning = {"Nv": "weathercock stability ", "Cnb": "weathercock stability ", "Lv": "dihedral effect ",
-               "Clb": "dihedral effect "}.get(key, "")  # fmt: skip
+    meaning = {
+        "Nv": "weathercock stability ",
+        "Cnb": "weathercock stability ",
+        "Lv": "dihedral effect ",
+        "Clb": "dihedral effect ",
+    }.get(key, "")
     if path.startswith("coefficients"):
         unit = "1/rad"
     else:

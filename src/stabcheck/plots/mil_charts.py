@@ -48,8 +48,10 @@ def mil_rules(rules: dict | None = None) -> dict:
 
     shipped = default_config("mil-f-8785c").rules
     rules = rules or {}
-    return {r: rules.get(r) or shipped[r] for r in ("mil-short-period-damping", "mil-short-period-frequency",
-                                                       "mil-dutch-roll")}  # fmt: skip
+    return {
+        r: rules.get(r) or shipped[r]
+        for r in ("mil-short-period-damping", "mil-short-period-frequency", "mil-dutch-roll")
+    }
 
 
 def cap_regions(category: str, aircraft_class: str, n_alpha: float | None = None, rules: dict | None = None) -> list:
@@ -74,8 +76,16 @@ def cap_regions(category: str, aircraft_class: str, n_alpha: float | None = None
     return out
 
 
-def draw_cap_chart(ax, category: str, aircraft_class: str, points=(), n_alpha: float | None = None,
-                   rules: dict | None = None, zeta_range=(0.0, 2.5), cap_range=(0.01, 100.0)) -> dict:  # fmt: skip
+def draw_cap_chart(
+    ax,
+    category: str,
+    aircraft_class: str,
+    points=(),
+    n_alpha: float | None = None,
+    rules: dict | None = None,
+    zeta_range=(0.0, 2.5),
+    cap_range=(0.01, 100.0),
+) -> dict:
     """CAP [1/(g s^2)] (log scale) against zeta_sp [-], the Level regions shaded and labelled, the points marked.
 
     points: [(zeta_sp, CAP, label)], one per condition or grid point. Returns {"regions": [Region],
@@ -90,9 +100,17 @@ def draw_cap_chart(ax, category: str, aircraft_class: str, points=(), n_alpha: f
             continue
         z_low, z_high = r.zeta[0], zeta_range[1] if r.zeta[1] is None else r.zeta[1]
         c_low, c_high = r.cap[0], cap_range[1] if r.cap[1] is None else r.cap[1]
-        patch = Rectangle((z_low, c_low), z_high - z_low, c_high - c_low, facecolor=LEVEL_COLOURS[r.level],
-                          edgecolor="0.25", hatch=LEVEL_HATCHES[r.level], linewidth=1.0, zorder=r.level * -1 + 4,
-                          label=f"Level {r.level}")  # fmt: skip
+        patch = Rectangle(
+            (z_low, c_low),
+            z_high - z_low,
+            c_high - c_low,
+            facecolor=LEVEL_COLOURS[r.level],
+            edgecolor="0.25",
+            hatch=LEVEL_HATCHES[r.level],
+            linewidth=1.0,
+            zorder=r.level * -1 + 4,
+            label=f"Level {r.level}",
+        )
         ax.add_patch(patch)
         patches[r.level] = patch
         ax.text(z_low + 0.02, c_high / 1.12, f"Level {r.level}", fontsize=8, va="top", zorder=6)
@@ -103,14 +121,23 @@ def draw_cap_chart(ax, category: str, aircraft_class: str, points=(), n_alpha: f
     ax.set_xlabel("short-period damping ratio ζsp [-]")
     ax.set_ylabel("CAP = ωnsp² / (n/α) [1/(g s²)]")
     where = f"Category {category}, Class {aircraft_class}" + ("" if n_alpha is None else f", n/α {n_alpha:.3g} g/rad")
-    ax.text(0.99, 0.01, f"MIL-F-8785C Table IV, Figures 1–3; {where}", transform=ax.transAxes, ha="right",
-            va="bottom", fontsize=6, color="0.3")  # fmt: skip
+    ax.text(
+        0.99,
+        0.01,
+        f"MIL-F-8785C Table IV, Figures 1–3; {where}",
+        transform=ax.transAxes,
+        ha="right",
+        va="bottom",
+        fontsize=6,
+        color="0.3",
+    )
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     return {"regions": regions, "patches": patches, "points": len(points)}
 
 
-def dutch_roll_boundary(category: str, aircraft_class: str, level: int, omega, phi_over_beta: float = 0.0,
-                        rules: dict | None = None) -> np.ndarray:  # fmt: skip
+def dutch_roll_boundary(
+    category: str, aircraft_class: str, level: int, omega, phi_over_beta: float = 0.0, rules: dict | None = None
+) -> np.ndarray:
     """The least zeta_d [-] of ``level`` at each omega_nd [rad/s], from the rule's ``required_damping``.
 
     ``phi_over_beta``: |phi/beta|_d [rad/rad] for the roll-coupling increment (0: none).
@@ -118,8 +145,9 @@ def dutch_roll_boundary(category: str, aircraft_class: str, level: int, omega, p
     options = mil_rules(rules)["mil-dutch-roll"]
     grading = Grading(aircraft_class, category)
     omega = np.asarray(omega, float)
-    return np.array([mil_dutch_roll.required_damping(options, grading, level, w, w * w * phi_over_beta)
-                     for w in omega.reshape(-1)]).reshape(omega.shape)  # fmt: skip
+    return np.array(
+        [mil_dutch_roll.required_damping(options, grading, level, w, w * w * phi_over_beta) for w in omega.reshape(-1)]
+    ).reshape(omega.shape)
 
 
 def dutch_roll_min_frequency(category: str, aircraft_class: str, rules: dict | None = None) -> list:
@@ -127,9 +155,16 @@ def dutch_roll_min_frequency(category: str, aircraft_class: str, rules: dict | N
     return list(mil_rules(rules)["mil-dutch-roll"]["min-frequency"][category][aircraft_class])
 
 
-def draw_dutch_roll_chart(ax, category: str, aircraft_class: str, points=(), phi_over_beta: float = 0.0,
-                          rules: dict | None = None, omega_range=(0.0, 4.0),
-                          zeta_range=(0.0, 0.8)) -> dict:  # fmt: skip
+def draw_dutch_roll_chart(
+    ax,
+    category: str,
+    aircraft_class: str,
+    points=(),
+    phi_over_beta: float = 0.0,
+    rules: dict | None = None,
+    omega_range=(0.0, 4.0),
+    zeta_range=(0.0, 0.8),
+) -> dict:
     """zeta_d [-] against omega_nd [rad/s] with the Table VI Level lines, regions shaded, the points marked.
 
     points: [(omega_nd, zeta_d, label)]. Returns {"lines": {level: (omega, zeta) arrays},
@@ -142,9 +177,18 @@ def draw_dutch_roll_chart(ax, category: str, aircraft_class: str, points=(), phi
         zeta = dutch_roll_boundary(category, aircraft_class, k, omega, phi_over_beta, rules)
         zeta = np.where(omega >= floors[k - 1], zeta, np.nan)
         lines[k] = (omega, zeta)
-        ax.fill_between(omega, np.clip(zeta, None, zeta_range[1]), zeta_range[1], where=np.isfinite(zeta),
-                        facecolor=LEVEL_COLOURS[k], edgecolor="0.5", hatch=LEVEL_HATCHES[k], linewidth=0,
-                        label=f"Level {k}", zorder=1)  # fmt: skip
+        ax.fill_between(
+            omega,
+            np.clip(zeta, None, zeta_range[1]),
+            zeta_range[1],
+            where=np.isfinite(zeta),
+            facecolor=LEVEL_COLOURS[k],
+            edgecolor="0.5",
+            hatch=LEVEL_HATCHES[k],
+            linewidth=0,
+            label=f"Level {k}",
+            zorder=1,
+        )
         ax.plot(omega, zeta, color="0.2", linewidth=1.0, zorder=2)
         ax.axvline(floors[k - 1], color="0.2", linewidth=0.8, linestyle="--", zorder=2)
         finite = np.isfinite(zeta)
@@ -157,15 +201,32 @@ def draw_dutch_roll_chart(ax, category: str, aircraft_class: str, points=(), phi
     ax.set_xlabel("Dutch-roll natural frequency ωnd [rad/s]")
     ax.set_ylabel("Dutch-roll damping ratio ζd [-]")
     where = f"Category {category}, Class {aircraft_class}, |φ/β|d {phi_over_beta:.3g}"
-    ax.text(0.99, 0.01, f"MIL-F-8785C Table VI; {where}", transform=ax.transAxes, ha="right", va="bottom",
-            fontsize=6, color="0.3")  # fmt: skip
+    ax.text(
+        0.99,
+        0.01,
+        f"MIL-F-8785C Table VI; {where}",
+        transform=ax.transAxes,
+        ha="right",
+        va="bottom",
+        fontsize=6,
+        color="0.3",
+    )
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     return {"lines": lines, "min_frequency": floors, "points": len(points)}
 
 
 def _mark_points(ax, points) -> None:
     for i, (x, y, label) in enumerate(points):
-        ax.plot([x], [y], marker="o", markersize=6, color="black", markerfacecolor="white", linestyle="none",
-                zorder=7, label="conditions" if i == 0 else None)  # fmt: skip
+        ax.plot(
+            [x],
+            [y],
+            marker="o",
+            markersize=6,
+            color="black",
+            markerfacecolor="white",
+            linestyle="none",
+            zorder=7,
+            label="conditions" if i == 0 else None,
+        )
         if label and len(points) <= 12:
             ax.annotate(label, (x, y), xytext=(5, 4), textcoords="offset points", fontsize=7, zorder=7)

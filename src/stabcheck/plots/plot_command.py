@@ -104,11 +104,14 @@ def _mil_figure(results, kind: str, options: dict):
                 points.append((omega, zeta, c.analysis.condition.name))
                 ratios.append(roll_to_sideslip(c.analysis, mode) or 0.0)
         top = max([4.0] + [1.2 * p[0] for p in points])
-        drawn = mil_charts.draw_dutch_roll_chart(ax, category, klass, points, ratios[0] if len(ratios) == 1 else 0.0,
-                                                 rules, omega_range=(0.0, top))  # fmt: skip
+        drawn = mil_charts.draw_dutch_roll_chart(
+            ax, category, klass, points, ratios[0] if len(ratios) == 1 else 0.0, rules, omega_range=(0.0, top)
+        )
     name = items[0][0].aircraft.name
-    ax.set_title(f"{name} — {items[0][1].analysis.condition.name}" if len(items) == 1 else
-                 f"{name} — {len(items)} conditions", fontsize=10)  # fmt: skip
+    ax.set_title(
+        f"{name} — {items[0][1].analysis.condition.name}" if len(items) == 1 else f"{name} — {len(items)} conditions",
+        fontsize=10,
+    )
     return fig, [drawn]
 
 

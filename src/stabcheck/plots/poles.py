@@ -36,13 +36,25 @@ from stabcheck.vocabulary import (
 MODE_LABELS = {**ASCII_LABEL, UNIDENTIFIED: UNIDENTIFIED}
 # One marker per mode, so the map reads in greyscale; colours only help.
 MODE_MARKERS = {
-    PHUGOID: "o", SHORT_PERIOD: "s", DUTCH_ROLL: "D", ROLL_SUBSIDENCE: "^", SPIRAL: "v",
-    THIRD_OSCILLATORY: "P", ROLL_SPIRAL: "X", UNIDENTIFIED: "*",
-}  # fmt: skip
+    PHUGOID: "o",
+    SHORT_PERIOD: "s",
+    DUTCH_ROLL: "D",
+    ROLL_SUBSIDENCE: "^",
+    SPIRAL: "v",
+    THIRD_OSCILLATORY: "P",
+    ROLL_SPIRAL: "X",
+    UNIDENTIFIED: "*",
+}
 MODE_COLOURS = {
-    PHUGOID: "tab:blue", SHORT_PERIOD: "tab:orange", DUTCH_ROLL: "tab:green", ROLL_SUBSIDENCE: "tab:red",
-    SPIRAL: "tab:purple", THIRD_OSCILLATORY: "tab:brown", ROLL_SPIRAL: "tab:pink", UNIDENTIFIED: "black",
-}  # fmt: skip
+    PHUGOID: "tab:blue",
+    SHORT_PERIOD: "tab:orange",
+    DUTCH_ROLL: "tab:green",
+    ROLL_SUBSIDENCE: "tab:red",
+    SPIRAL: "tab:purple",
+    THIRD_OSCILLATORY: "tab:brown",
+    ROLL_SPIRAL: "tab:pink",
+    UNIDENTIFIED: "black",
+}
 LIMIT_RULES = ("short-period-period", "dutch-roll-period", "spiral-time-to-double")
 
 
@@ -77,8 +89,10 @@ def roots_of(condition_json: dict) -> dict:
             out[name] = entry
     unidentified = condition_json.get("unidentified_roots") or []
     if unidentified:
-        out[UNIDENTIFIED] = {"exact": np.array([complex(re, im) for re, im in unidentified]),
-                               "asymptotic": np.array([], complex)}  # fmt: skip
+        out[UNIDENTIFIED] = {
+            "exact": np.array([complex(re, im) for re, im in unidentified]),
+            "asymptotic": np.array([], complex),
+        }
     return out
 
 
@@ -110,24 +124,51 @@ def draw_limits(ax, limits: dict, roots=()) -> tuple:
     artists: dict = {}
 
     artists["unstable"] = ax.axvspan(0.0, xlim[1], color="0.85", zorder=0, label="divergent (Re λ > 0)")
-    artists["spiral_band"] = ax.axvspan(0.0, sigma_line, color="0.93", zorder=0.1,
-                                        label=f"spiral allowed: doubles in ≥ {limits['spiral-time-to-double']:g} s")
+    artists["spiral_band"] = ax.axvspan(
+        0.0,
+        sigma_line,
+        color="0.93",
+        zorder=0.1,
+        label=f"spiral allowed: doubles in ≥ {limits['spiral-time-to-double']:g} s",
+    )
     omega_top = max(omega_lines)
     for sign in (1, -1):
-        ax.axhspan(sign * omega_top, sign * 10 * abs(ylim[1]) + sign * omega_top, facecolor="none", hatch="//",
-                   edgecolor="0.6", linewidth=0, zorder=0)  # fmt: skip
+        ax.axhspan(
+            sign * omega_top,
+            sign * 10 * abs(ylim[1]) + sign * omega_top,
+            facecolor="none",
+            hatch="//",
+            edgecolor="0.6",
+            linewidth=0,
+            zorder=0,
+        )
     artists["imaginary_axis"] = ax.axvline(0.0, color="black", linewidth=1.0, zorder=1)
     period_artists = []
     for t, omega in zip(periods, omega_lines, strict=True):
         for sign in (1, -1):
-            (line,) = ax.plot(xlim, [sign * omega] * 2, color="0.3", linestyle="--", linewidth=1.0, zorder=1,
-                              label=f"period {t:g} s: ω = ±2π/{t:g} rad/s" if sign == 1 else None)  # fmt: skip
+            (line,) = ax.plot(
+                xlim,
+                [sign * omega] * 2,
+                color="0.3",
+                linestyle="--",
+                linewidth=1.0,
+                zorder=1,
+                label=f"period {t:g} s: ω = ±2π/{t:g} rad/s" if sign == 1 else None,
+            )
             period_artists.append(line)
-        ax.annotate(f"period < {t:g} s", (xlim[0], omega), xytext=(4, 3), textcoords="offset points", fontsize=7,
-                    color="0.3")  # fmt: skip
+        ax.annotate(
+            f"period < {t:g} s", (xlim[0], omega), xytext=(4, 3), textcoords="offset points", fontsize=7, color="0.3"
+        )
     artists["period_lines"] = period_artists
-    (artists["spiral_line"],) = ax.plot([sigma_line] * 2, ylim, color="tab:purple", linestyle=":", linewidth=1.2,
-                                        zorder=1, label=f"spiral: σ = ln2/{limits['spiral-time-to-double']:g} 1/s")
+    (artists["spiral_line"],) = ax.plot(
+        [sigma_line] * 2,
+        ylim,
+        color="tab:purple",
+        linestyle=":",
+        linewidth=1.2,
+        zorder=1,
+        label=f"spiral: σ = ln2/{limits['spiral-time-to-double']:g} 1/s",
+    )
     ax.annotate("divergent", (xlim[1], ylim[0]), xytext=(-4, 4), textcoords="offset points", ha="right", fontsize=7)
 
     ax.set_xlim(*xlim)
@@ -165,13 +206,29 @@ def pole_map(ax, condition_json: dict, limits: dict) -> dict:
         label = MODE_LABELS.get(name, name)
         exact, approx = entry["exact"], entry["asymptotic"]
         if exact.size:
-            artists[f"{name}:exact"] = ax.scatter(exact.real, exact.imag, marker=marker, s=42, color=colour,
-                                                  edgecolors="black", linewidths=0.6, zorder=3,
-                                                  label=f"{label} (exact)")  # fmt: skip
+            artists[f"{name}:exact"] = ax.scatter(
+                exact.real,
+                exact.imag,
+                marker=marker,
+                s=42,
+                color=colour,
+                edgecolors="black",
+                linewidths=0.6,
+                zorder=3,
+                label=f"{label} (exact)",
+            )
         if approx.size:
-            artists[f"{name}:asymptotic"] = ax.scatter(approx.real, approx.imag, marker=marker, s=60,
-                                                       facecolors="none", edgecolors=colour, linewidths=1.2,
-                                                       zorder=4, label=f"{label} (notes)")  # fmt: skip
+            artists[f"{name}:asymptotic"] = ax.scatter(
+                approx.real,
+                approx.imag,
+                marker=marker,
+                s=60,
+                facecolors="none",
+                edgecolors=colour,
+                linewidths=1.2,
+                zorder=4,
+                label=f"{label} (notes)",
+            )
         counts[name] = {"exact": int(exact.size), "asymptotic": int(approx.size)}
 
     ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
@@ -258,17 +315,33 @@ def sweep_map(ax, loci: dict, values, value_label: str, limits: dict) -> dict:
         colours = np.repeat(values, points.shape[1])
         flat = points.reshape(-1)
         keep = np.isfinite(flat)
-        collections[name] = ax.scatter(flat[keep].real, flat[keep].imag, c=colours[keep], cmap="viridis", norm=norm,
-                                       marker=MODE_MARKERS.get(name, "*"), s=18, edgecolors="black", linewidths=0.3,
-                                       zorder=3, label=MODE_LABELS.get(name, name))  # fmt: skip
+        collections[name] = ax.scatter(
+            flat[keep].real,
+            flat[keep].imag,
+            c=colours[keep],
+            cmap="viridis",
+            norm=norm,
+            marker=MODE_MARKERS.get(name, "*"),
+            s=18,
+            edgecolors="black",
+            linewidths=0.3,
+            zorder=3,
+            label=MODE_LABELS.get(name, name),
+        )
         counts[name] = int(keep.sum())
     colorbar = None
     if collections:
         colorbar = ax.figure.colorbar(next(iter(collections.values())), ax=ax, label=value_label)
     ax.legend(fontsize=6, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3)  # the colour bar is on the right
-    return {"roots": counts, "count": sum(counts.values()), "colorbar": colorbar, "collections": collections,
-            "period_lines": sorted(s * w for w in omega_lines for s in (1, -1)), "spiral_line": sigma_line,
-            "artists": artists}  # fmt: skip
+    return {
+        "roots": counts,
+        "count": sum(counts.values()),
+        "colorbar": colorbar,
+        "collections": collections,
+        "period_lines": sorted(s * w for w in omega_lines for s in (1, -1)),
+        "spiral_line": sigma_line,
+        "artists": artists,
+    }
 
 
 def cloud_map(ax, samples: dict, limits: dict) -> dict:
@@ -282,11 +355,24 @@ def cloud_map(ax, samples: dict, limits: dict) -> dict:
     artists, omega_lines, sigma_line = draw_limits(ax, limits, np.concatenate(list(finite.values()) or [np.empty(0)]))
     collections = {}
     for name, roots in finite.items():
-        collections[name] = ax.scatter(roots.real, roots.imag, s=6, alpha=0.3, marker=MODE_MARKERS.get(name, "*"),
-                                       color=MODE_COLOURS.get(name, "black"), linewidths=0, zorder=2,
-                                       label=f"{MODE_LABELS.get(name, name)} (sampled)")  # fmt: skip
+        collections[name] = ax.scatter(
+            roots.real,
+            roots.imag,
+            s=6,
+            alpha=0.3,
+            marker=MODE_MARKERS.get(name, "*"),
+            color=MODE_COLOURS.get(name, "black"),
+            linewidths=0,
+            zorder=2,
+            label=f"{MODE_LABELS.get(name, name)} (sampled)",
+        )
     ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     counts = {name: int(roots.size) for name, roots in finite.items()}
-    return {"roots": counts, "count": sum(counts.values()), "collections": collections,
-            "period_lines": sorted(s * w for w in omega_lines for s in (1, -1)), "spiral_line": sigma_line,
-            "artists": artists}  # fmt: skip
+    return {
+        "roots": counts,
+        "count": sum(counts.values()),
+        "collections": collections,
+        "period_lines": sorted(s * w for w in omega_lines for s in (1, -1)),
+        "spiral_line": sigma_line,
+        "artists": artists,
+    }

@@ -29,8 +29,9 @@ def motion_matrices(condition) -> dict:
     return {motion: (A, names) for motion, (A, names, _units) in statespace.state_matrices(condition).items()}
 
 
-def time_span(roots, time_constants: float = 4.0, periods: float = 3.0, cap: float = 600.0,
-              shortest: float = 1.0) -> float:  # fmt: skip
+def time_span(
+    roots, time_constants: float = 4.0, periods: float = 3.0, cap: float = 600.0, shortest: float = 1.0
+) -> float:
     """A span [s] that shows the slowest mode: the largest of ``time_constants`` x 1/|sigma| and
     ``periods`` x 2 pi/omega of the root with the least |Re lambda| (zero roots ignored), capped at ``cap``.
     """
@@ -70,8 +71,13 @@ def draw_responses(axes, A, states, units: dict, t) -> dict:
     for i, (ax, state) in enumerate(zip(axes, states, strict=True)):
         lines[state] = []
         for j, source in enumerate(states):
-            (line,) = ax.plot(t, x[:, i, j], linestyle=styles[j % 4], linewidth=1.1,
-                              label=f"{STATE_LABELS[source]}(0) = 1 {units[source]}")  # fmt: skip
+            (line,) = ax.plot(
+                t,
+                x[:, i, j],
+                linestyle=styles[j % 4],
+                linewidth=1.1,
+                label=f"{STATE_LABELS[source]}(0) = 1 {units[source]}",
+            )
             lines[state].append(line)
         ax.set_ylabel(f"{STATE_LABELS[state]} [{units[state]}]")
         ax.set_xlabel("time t [s]")

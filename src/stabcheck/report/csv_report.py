@@ -66,16 +66,35 @@ def _plain_record(cond) -> dict:
     from types import SimpleNamespace
 
     modes = {n: SimpleNamespace(exact=m.exact, identification=m.identification) for n, m in cond.modes.items()}
-    return {"name": cond.name, "values": {}, "modes": modes, "checks": cond.checks, "level": cond.level,
-            "passed": cond.passed, "problem": None, "failed": [c.rule for c in cond.failed], "probability": {},
-            "worst": {}, "redrawn": None}  # fmt: skip
+    return {
+        "name": cond.name,
+        "values": {},
+        "modes": modes,
+        "checks": cond.checks,
+        "level": cond.level,
+        "passed": cond.passed,
+        "problem": None,
+        "failed": [c.rule for c in cond.failed],
+        "probability": {},
+        "worst": {},
+        "redrawn": None,
+    }
 
 
 def _point_record(point) -> dict:
-    return {"name": point.name, "values": point.values, "modes": point.modes, "checks": point.checks,
-            "level": point.level, "passed": point.passed, "problem": point.problem, "failed": point.failed_rules,
-            "probability": point.probability, "worst": point.worst,
-            "redrawn": point.redrawn if point.probability else None}  # fmt: skip
+    return {
+        "name": point.name,
+        "values": point.values,
+        "modes": point.modes,
+        "checks": point.checks,
+        "level": point.level,
+        "passed": point.passed,
+        "problem": point.problem,
+        "failed": point.failed_rules,
+        "probability": point.probability,
+        "worst": point.worst,
+        "redrawn": point.redrawn if point.probability else None,
+    }
 
 
 def _records(cond, part):
@@ -101,8 +120,14 @@ def _header(groups) -> list[str]:
             rules.update(dict.fromkeys(c.rule for c in record["checks"]))
             modes.update(dict.fromkeys(n for n in record["modes"]))
     mode_names = [m for m in ALL_MODE_NAMES if m in modes]
-    return [*HEAD, *swept, *(f"{m}.{q}" for m in mode_names for q in (*QUANTITIES, "identification")),
-            *(f"{r}.{c}" for r in rules for c in RULE_COLUMNS), "p_all", "redrawn"]  # fmt: skip
+    return [
+        *HEAD,
+        *swept,
+        *(f"{m}.{q}" for m in mode_names for q in (*QUANTITIES, "identification")),
+        *(f"{r}.{c}" for r in rules for c in RULE_COLUMNS),
+        "p_all",
+        "redrawn",
+    ]
 
 
 def _floats(values, where=None) -> list[str]:
@@ -124,11 +149,16 @@ def _column_rows(result, cond, part, header: list[str]):
     empty = [""] * n
     columns = dict.fromkeys(header, empty)
     passed = part.passed().tolist()
-    columns.update(file=[result.path] * n, aircraft=[result.aircraft.name] * n, condition=[cond.name] * n,
-                   point=part.point_names(), passed=["true" if p else "false" for p in passed],
-                   level=["" if v is None else str(v) for v in part.levels()],
-                   problem=[part.problems.get(i, "") for i in range(n)],
-                   failed_rules=[" ".join(r) for r in part.failed_rules()])  # fmt: skip
+    columns.update(
+        file=[result.path] * n,
+        aircraft=[result.aircraft.name] * n,
+        condition=[cond.name] * n,
+        point=part.point_names(),
+        passed=["true" if p else "false" for p in passed],
+        level=["" if v is None else str(v) for v in part.levels()],
+        problem=[part.problems.get(i, "") for i in range(n)],
+        failed_rules=[" ".join(r) for r in part.failed_rules()],
+    )
     for j, path in enumerate(part.names):
         columns[path] = _floats(part.rows[:, j])
     take = np.where(part.ok, part.row, 0)
@@ -178,9 +208,16 @@ def write(results, sink) -> None:
 def _record_row(result, cond, record: dict, header: list[str]):
     row = dict.fromkeys(header, "")
     row["file"] = result.path
-    row.update(aircraft=result.aircraft.name, condition=cond.name, point=record["name"],
-               passed=_cell(record["passed"]), level=_cell(record["level"]), problem=_cell(record["problem"]),
-               failed_rules=" ".join(record["failed"]), redrawn=_cell(record["redrawn"]))  # fmt: skip
+    row.update(
+        aircraft=result.aircraft.name,
+        condition=cond.name,
+        point=record["name"],
+        passed=_cell(record["passed"]),
+        level=_cell(record["level"]),
+        problem=_cell(record["problem"]),
+        failed_rules=" ".join(record["failed"]),
+        redrawn=_cell(record["redrawn"]),
+    )
     for path, value in record["values"].items():
         row[path] = _cell(float(value))
     for name, mode in record["modes"].items():

@@ -159,8 +159,9 @@ def compare(old, new, profile: str = "notes") -> Diff:
         ConditionDiff(a.name, b.name, how, _modes(a, b), _changes(a, b), a.level, b.level, b.analysis.condition.line)
         for a, b, how in pairs
     )
-    return Diff(old.path, new.path, profile, conditions, tuple(c.name for c in left_old),
-                tuple(c.name for c in left_new))  # fmt: skip
+    return Diff(
+        old.path, new.path, profile, conditions, tuple(c.name for c in left_old), tuple(c.name for c in left_new)
+    )
 
 
 # --- renderers ---------------------------------------------------------------------------------------------------
@@ -192,8 +193,11 @@ def _render_table(diff: Diff) -> str:
         lines.append(f"cannot compare: {path} could not be checked (see stderr)")
     for c in diff.conditions:
         title = c.new_name if c.old_name == c.new_name else f"{c.old_name!r} -> {c.new_name!r}"
-        lines += ["", f"condition {title} (matched by {c.matched_by})",
-                  f"{'mode':<17}{'':<9}{'old':>12}{'new':>12}{'Δ':>13}"]  # fmt: skip
+        lines += [
+            "",
+            f"condition {title} (matched by {c.matched_by})",
+            f"{'mode':<17}{'':<9}{'old':>12}{'new':>12}{'Δ':>13}",
+        ]
         for m in c.modes:
             label = LABEL[m.mode]
             for attr, key, name, unit in QUANTITIES:
@@ -225,28 +229,57 @@ def _render_table(diff: Diff) -> str:
 def _summary(diff: Diff) -> str:
     if diff.errors:
         return f"stabcheck diff: {len(diff.errors)} file(s) could not be checked"
-    return (f"stabcheck diff: {len(diff.conditions)} condition(s), {len(diff.regressions)} rule(s) pass -> fail, "
-            f"{len(diff.improvements)} fail -> pass")  # fmt: skip
+    return (
+        f"stabcheck diff: {len(diff.conditions)} condition(s), {len(diff.regressions)} rule(s) pass -> fail, "
+        f"{len(diff.improvements)} fail -> pass"
+    )
 
 
 def as_dict(diff: Diff) -> dict:
     """The JSON document (plain dicts for json.dumps; Δ = new − old, null where either is absent)."""
     conditions = []
     for c in diff.conditions:
-        modes = {m.mode: {"old": characteristics_dict(m.old), "new": characteristics_dict(m.new),
-                          "delta": {k: number(v) for k, v in m.deltas.items()}} for m in c.modes}  # fmt: skip
-        changes = [{"rule": v.rule, "old": {"passed": v.old_passed, "level": v.old_level, "message": v.old_message},
-                    "new": {"passed": v.new_passed, "level": v.new_level, "message": v.new_message},
-                    "regression": v.regression, "improvement": v.improvement} for v in c.changes]  # fmt: skip
-        conditions.append({"old": c.old_name, "new": c.new_name, "matched_by": c.matched_by, "line": c.line,
-                           "level": {"old": c.old_level, "new": c.new_level}, "modes": modes,
-                           "changes": changes})  # fmt: skip
+        modes = {
+            m.mode: {
+                "old": characteristics_dict(m.old),
+                "new": characteristics_dict(m.new),
+                "delta": {k: number(v) for k, v in m.deltas.items()},
+            }
+            for m in c.modes
+        }
+        changes = [
+            {
+                "rule": v.rule,
+                "old": {"passed": v.old_passed, "level": v.old_level, "message": v.old_message},
+                "new": {"passed": v.new_passed, "level": v.new_level, "message": v.new_message},
+                "regression": v.regression,
+                "improvement": v.improvement,
+            }
+            for v in c.changes
+        ]
+        conditions.append(
+            {
+                "old": c.old_name,
+                "new": c.new_name,
+                "matched_by": c.matched_by,
+                "line": c.line,
+                "level": {"old": c.old_level, "new": c.new_level},
+                "modes": modes,
+                "changes": changes,
+            }
+        )
     return {
-        "schema": SCHEMA, "old": diff.old_path, "new": diff.new_path, "profile": diff.profile,
-        "errors": [{"path": p, "message": t} for p, t in diff.errors], "conditions": conditions,
+        "schema": SCHEMA,
+        "old": diff.old_path,
+        "new": diff.new_path,
+        "profile": diff.profile,
+        "errors": [{"path": p, "message": t} for p, t in diff.errors],
+        "conditions": conditions,
         "unmatched": {"old": list(diff.unmatched_old), "new": list(diff.unmatched_new)},
-        "regressions": len(diff.regressions), "improvements": len(diff.improvements), "exit_code": diff.exit_code,
-    }  # fmt: skip
+        "regressions": len(diff.regressions),
+        "improvements": len(diff.improvements),
+        "exit_code": diff.exit_code,
+    }
 
 
 def render_json(diff: Diff) -> str:

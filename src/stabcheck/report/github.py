@@ -13,8 +13,9 @@ from stabcheck.text_safety import github_property as _property
 from stabcheck.text_safety import printable
 
 
-def command(kind: str, message: str, file: str, line: int | None = None, column: int | None = None,
-            title: str | None = None) -> str:  # fmt: skip
+def command(
+    kind: str, message: str, file: str, line: int | None = None, column: int | None = None, title: str | None = None
+) -> str:
     """One workflow command line, e.g. ``::error file=a.yaml,line=3,title=stabcheck x::text``."""
     props = [f"file={_property(file)}"]
     if line is not None:
@@ -35,8 +36,16 @@ def render(results) -> str:
     for result in results:
         if result.error is not None:
             for problem in result.error.problems:
-                lines.append(command("error", problem.format(result.path), problem.file or result.path, problem.line,
-                                     problem.column, "stabcheck input error"))  # fmt: skip
+                lines.append(
+                    command(
+                        "error",
+                        problem.format(result.path),
+                        problem.file or result.path,
+                        problem.line,
+                        problem.column,
+                        "stabcheck input error",
+                    )
+                )
             continue
         if result.crash is not None:
             message = f"{result.path}: {result.crash}"
@@ -49,8 +58,15 @@ def render(results) -> str:
                 checked += check.passed is not None
                 if check.passed is False:
                     failed += 1
-                    lines.append(command("error", f"{where}: {check.message}", result.path, condition.line,
-                                         title=f"stabcheck {check.rule}"))  # fmt: skip
+                    lines.append(
+                        command(
+                            "error",
+                            f"{where}: {check.message}",
+                            result.path,
+                            condition.line,
+                            title=f"stabcheck {check.rule}",
+                        )
+                    )
             for point in cond.envelope.points if cond.envelope is not None else ():
                 from stabcheck.report.points_ci import rule_outcomes
 
@@ -58,16 +74,32 @@ def render(results) -> str:
                     checked += passed is not None
                     if passed is False:
                         failed += 1
-                        lines.append(command("error", printable(f"{result.aircraft.name}, {point.name}: {message}"),
-                                             result.path, condition.line, title=f"stabcheck {rule}"))  # fmt: skip
+                        lines.append(
+                            command(
+                                "error",
+                                printable(f"{result.aircraft.name}, {point.name}: {message}"),
+                                result.path,
+                                condition.line,
+                                title=f"stabcheck {rule}",
+                            )
+                        )
             for warning in cond.analysis.warnings:  # on the line of the key as written, when known
                 line = warning.line or condition.line
-                lines.append(command("warning", f"{where}: {warning}", result.path, line,
-                                     warning.column if line != condition.line else None,
-                                     title="stabcheck warning"))  # fmt: skip
+                lines.append(
+                    command(
+                        "warning",
+                        f"{where}: {warning}",
+                        result.path,
+                        line,
+                        warning.column if line != condition.line else None,
+                        title="stabcheck warning",
+                    )
+                )
     bad = sum(r.error is not None or r.crash is not None for r in results)
-    lines.append(f"stabcheck: {len(results)} file(s), {checked} check(s) evaluated, {failed} failed, "
-                 f"{bad} file(s) could not be checked")  # fmt: skip
+    lines.append(
+        f"stabcheck: {len(results)} file(s), {checked} check(s) evaluated, {failed} failed, "
+        f"{bad} file(s) could not be checked"
+    )
     return "\n".join(lines) + "\n"
 
 

@@ -96,8 +96,10 @@ def _modes_table(modes: dict) -> str:
                 f"<td class=num>{_number(block.get('time_to_half'))}</td>"
                 f"<td class=num>{_number(block.get('time_to_double'))}</td></tr>"
             )
-    head = ("<tr><th>mode</th><th></th><th>λ [1/s]</th><th>ωn [rad/s]</th><th>ζ [-]</th><th>T [s]</th>"
-            "<th>t½ [s]</th><th>t2 [s]</th></tr>")  # fmt: skip
+    head = (
+        "<tr><th>mode</th><th></th><th>λ [1/s]</th><th>ωn [rad/s]</th><th>ζ [-]</th><th>T [s]</th>"
+        "<th>t½ [s]</th><th>t2 [s]</th></tr>"
+    )
     return f'<table class="modes">{head}{"".join(rows)}</table>'
 
 
@@ -149,8 +151,7 @@ def _probability_table(condition: dict) -> str:
     many = len(condition.get("points", [])) > 1
     order = {True: 0, False: 1, None: 2}
     rows = []
-    for failed, rule, p, low, high, passes, n, point in sorted(_probability_rows(condition),
-                                                               key=lambda r: order[r[0]]):  # fmt: skip
+    for failed, rule, p, low, high, passes, n, point in sorted(_probability_rows(condition), key=lambda r: order[r[0]]):
         verdict = _verdict(None if failed is None else not failed) if rule != ALL_RULES else "—"
         name = "all rules pass" if rule == ALL_RULES else rule
         passed = None if failed is None else not failed
@@ -158,10 +159,14 @@ def _probability_table(condition: dict) -> str:
             f'<tr class="probability" data-rule="{_e(rule)}" data-passed="{_e(passed)}">'
             f"<td>{verdict}</td><td>{_e(name)}</td><td class=num>{_number(p, 4)}</td>"
             f"<td class=num>{_number(low, 4)}–{_number(high, 4)}</td><td class=num>{_e(passes)} / {_e(n)}</td>"
-            + (f"<td>{_e(_where(point.get('values')))}</td>" if many else "") + "</tr>"
+            + (f"<td>{_e(_where(point.get('values')))}</td>" if many else "")
+            + "</tr>"
         )
-    head = ("<tr><th>verdict</th><th>rule</th><th>P(pass)</th><th>95 % Wilson interval</th><th>passes / samples</th>"
-            + ("<th>at the grid point of least P</th>" if many else "") + "</tr>")  # fmt: skip
+    head = (
+        "<tr><th>verdict</th><th>rule</th><th>P(pass)</th><th>95 % Wilson interval</th><th>passes / samples</th>"
+        + ("<th>at the grid point of least P</th>" if many else "")
+        + "</tr>"
+    )
     return f'<table class="probabilities">{head}{"".join(rows)}</table>'
 
 
@@ -176,8 +181,11 @@ def _worst_rows(condition: dict) -> tuple[list[tuple], bool]:
         if searched:
             candidates = [(rule, w.get("margin"), not w.get("failed"), w) for rule, w in point.get("worst", {}).items()]
         else:
-            candidates = [(c["rule"], c.get("margin"), c.get("passed"), None) for c in point.get("checks", [])
-                          if c.get("passed") is not None and (c.get("margin") is not None or not c.get("passed"))]
+            candidates = [
+                (c["rule"], c.get("margin"), c.get("passed"), None)
+                for c in point.get("checks", [])
+                if c.get("passed") is not None and (c.get("margin") is not None or not c.get("passed"))
+            ]
         for rule, margin, passed, worst in candidates:
             key = -math.inf if margin is None else margin
             if rule not in least or key < least[rule][0]:
@@ -185,11 +193,29 @@ def _worst_rows(condition: dict) -> tuple[list[tuple], bool]:
     rows = []
     for rule, (_, margin, passed, worst, point) in least.items():
         if worst is not None:
-            rows.append((passed, rule, _margin(margin, worst.get("margin_unit")), _where(worst.get("values")),
-                         worst.get("found_by"), point, worst.get("missed_by_sampling")))  # fmt: skip
+            rows.append(
+                (
+                    passed,
+                    rule,
+                    _margin(margin, worst.get("margin_unit")),
+                    _where(worst.get("values")),
+                    worst.get("found_by"),
+                    point,
+                    worst.get("missed_by_sampling"),
+                )
+            )
         else:
-            rows.append((passed, rule, _margin(margin, units.get(rule)), _where(point.get("values"), "nominal values"),
-                         "grid points" if condition.get("sweep") else "nominal (no search)", point, False))  # fmt: skip
+            rows.append(
+                (
+                    passed,
+                    rule,
+                    _margin(margin, units.get(rule)),
+                    _where(point.get("values"), "nominal values"),
+                    "grid points" if condition.get("sweep") else "nominal (no search)",
+                    point,
+                    False,
+                )
+            )
     return sorted(rows, key=lambda r: r[0] is not False), searched
 
 
@@ -203,14 +229,20 @@ def _worst_table(condition: dict) -> str:
         body.append(
             f'<tr class="worst" data-rule="{_e(rule)}" data-passed="{_e(passed)}"><td>{_verdict(passed)}</td>'
             f"<td>{_e(rule)}</td><td class=num>{_e(margin)}</td><td>{_e(values)}</td><td>{_e(found_by)}{note}</td>"
-            + (f"<td>{_e(point.get('name'))}</td>" if many and searched else "") + "</tr>"
+            + (f"<td>{_e(point.get('name'))}</td>" if many and searched else "")
+            + "</tr>"
         )
-    head = ("<tr><th>verdict</th><th>rule</th><th>least margin</th><th>values there</th><th>found by</th>"
-            + ("<th>grid point</th>" if many and searched else "") + "</tr>")  # fmt: skip
+    head = (
+        "<tr><th>verdict</th><th>rule</th><th>least margin</th><th>values there</th><th>found by</th>"
+        + ("<th>grid point</th>" if many and searched else "")
+        + "</tr>"
+    )
     out = f'<table class="worst-cases">{head}{"".join(body)}</table>'
     if condition.get("uncertainty") and not searched:
-        out += ("<p>The worst case over the uncertainty box was not searched (run with <code>--worst-case</code>); "
-                "shown is the least margin at the nominal values of the uncertain parameters.</p>")
+        out += (
+            "<p>The worst case over the uncertainty box was not searched (run with <code>--worst-case</code>); "
+            "shown is the least margin at the nominal values of the uncertain parameters.</p>"
+        )
     return out
 
 
@@ -218,10 +250,15 @@ def _failed_points(condition: dict) -> str:
     failed = [p for p in condition.get("points", []) if p.get("passed") is False]
     if not failed:
         return ""
-    rows = "".join(f'<tr class="point"><td>{_verdict(False)}</td><td>{_e(p.get("name"))}</td>'
-                   f"<td>{_e(p.get('problem') or ', '.join(p.get('failed_rules') or []))}</td></tr>" for p in failed)
-    return ('<table class="failed-points"><tr><th>verdict</th><th>grid point</th><th>failed rules or problem</th>'
-            f"</tr>{rows}</table>")  # fmt: skip
+    rows = "".join(
+        f'<tr class="point"><td>{_verdict(False)}</td><td>{_e(p.get("name"))}</td>'
+        f"<td>{_e(p.get('problem') or ', '.join(p.get('failed_rules') or []))}</td></tr>"
+        for p in failed
+    )
+    return (
+        '<table class="failed-points"><tr><th>verdict</th><th>grid point</th><th>failed rules or problem</th>'
+        f"</tr>{rows}</table>"
+    )
 
 
 def _envelope(path: str | None, condition: dict, figures: dict) -> str:
@@ -233,11 +270,17 @@ def _envelope(path: str | None, condition: dict, figures: dict) -> str:
     if sweep:
         what.append("swept over " + ", ".join(f"{k} ({len(v)} values)" for k, v in sweep.items()))
     if uncertainty:
-        what.append(f"{uncertainty.get('samples')} samples each (seed {uncertainty.get('seed')}) of "
-                    f"{', '.join(uncertainty.get('parameters', []))}; P(pass) below "
-                    f"{uncertainty.get('min_probability')} fails")  # fmt: skip
-    parts = [f'<h4>{_verdict(condition.get("points_passed"))} Envelope: {len(points) - failed} of {len(points)} '
-             "grid points passed</h4>", f"<p>{_e('; '.join(what))}</p>", _failed_points(condition)]  # fmt: skip
+        what.append(
+            f"{uncertainty.get('samples')} samples each (seed {uncertainty.get('seed')}) of "
+            f"{', '.join(uncertainty.get('parameters', []))}; P(pass) below "
+            f"{uncertainty.get('min_probability')} fails"
+        )
+    parts = [
+        f"<h4>{_verdict(condition.get('points_passed'))} Envelope: {len(points) - failed} of {len(points)} "
+        "grid points passed</h4>",
+        f"<p>{_e('; '.join(what))}</p>",
+        _failed_points(condition),
+    ]
     if uncertainty:
         parts += ["<h4>P(pass) per rule</h4>", _probability_table(condition)]
     parts += ["<h4>Worst cases</h4>", _worst_table(condition)]
@@ -259,10 +302,12 @@ def _condition(path: str | None, condition: dict, figures: dict) -> str:
         f'<section class="condition"><h3>{_verdict(condition.get("passed"))} {_e(condition.get("name"))}</h3>',
         f"<p>V {_number(flight.get('V'), 4)}, ρ {_number(flight.get('rho'), 4)}, CL {_number(flight.get('CL'))}, "
         f"{_e(flight.get('axes'))} axes: {passed} passed, {failed} failed</p>",
-        "<h4>Checks</h4>", _checks_table(checks),
+        "<h4>Checks</h4>",
+        _checks_table(checks),
         *([_envelope(path, condition, figures)] if "points" in condition else []),
-        "<h4>Modes</h4>", _modes_table(condition.get("modes", {})),
-    ]  # fmt: skip
+        "<h4>Modes</h4>",
+        _modes_table(condition.get("modes", {})),
+    ]
     for warning in condition.get("warnings", []):
         parts.append(f'<p class="warning">warning: {_e(warning)}</p>')
     name = condition.get("name")
@@ -276,8 +321,10 @@ def _condition(path: str | None, condition: dict, figures: dict) -> str:
 
 def _file(entry: dict, figures: dict) -> str:
     path = entry.get("path")
-    parts = [f'<section class="file"><h2>{_verdict(entry.get("passed"))} {_e(entry.get("aircraft") or path)} — '
-             f"<code>{_e(path)}</code></h2>"]  # fmt: skip
+    parts = [
+        f'<section class="file"><h2>{_verdict(entry.get("passed"))} {_e(entry.get("aircraft") or path)} — '
+        f"<code>{_e(path)}</code></h2>"
+    ]
     error = entry.get("error")
     if error:
         parts.append(f'<p class="verdict fail">could not be checked</p><pre>{_e(error.get("message"))}</pre>')
@@ -301,13 +348,15 @@ def render_html(report_json: dict, figures: dict[str, str], notice: str | None =
     failed = [c for c in conditions if c.get("passed") is False]
     unreadable = [f for f in files if f.get("error")]
     verdict = _verdict(report_json.get("passed"))
-    summary = (f"{len(files)} file{'s' * (len(files) != 1)}, {len(conditions)} condition"
-               f"{'s' * (len(conditions) != 1)}: {len(failed)} failed, "
-               f"{len(unreadable)} could not be checked")  # fmt: skip
+    summary = (
+        f"{len(files)} file{'s' * (len(files) != 1)}, {len(conditions)} condition"
+        f"{'s' * (len(conditions) != 1)}: {len(failed)} failed, "
+        f"{len(unreadable)} could not be checked"
+    )
     title = "stabcheck report" + (f" — {files[0].get('aircraft') or files[0].get('path')}" if len(files) == 1 else "")
     body = "\n".join(_file(f, figures) for f in sorted(files, key=lambda f: f.get("passed") is not False))
     return (
-        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
         f"<title>{_e(title)}</title><style>{STYLE}</style></head><body>\n"
         f"<h1>{_e(title)}</h1>\n"
         f'<p class="summary">{verdict} {_e(summary)}; profile {_e(report_json.get("profile"))}, '

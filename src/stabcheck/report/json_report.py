@@ -43,8 +43,15 @@ def asymptotic_dict(a: AsymptoticResult | None) -> dict | None:
     if a is None:
         return None
     out = characteristics_dict(a.characteristics) or dict.fromkeys(
-        ("eigenvalues", "natural_frequency", "damping_ratio", "period", "time_to_half", "time_to_double",
-         "time_constant")
+        (
+            "eigenvalues",
+            "natural_frequency",
+            "damping_ratio",
+            "period",
+            "time_to_half",
+            "time_to_double",
+            "time_constant",
+        )
     )
     if a.natural_frequency is not None:
         out["natural_frequency"] = number(a.natural_frequency)
@@ -76,8 +83,12 @@ def modes_dict(analysis: ConditionAnalysis) -> dict:
     for name in MODE_NAMES + tuple(n for n in EXTRA_MODE_NAMES if n in analysis.modes):
         mode = analysis.modes.get(name)
         if mode is None:
-            out[name] = {"exact": None, "asymptotic": None, "identification": "not-analysed",
-                         "note": "the file gives no derivatives for this motion"}  # fmt: skip
+            out[name] = {
+                "exact": None,
+                "asymptotic": None,
+                "identification": "not-analysed",
+                "note": "the file gives no derivatives for this motion",
+            }
             continue
         out[name] = {
             "exact": characteristics_dict(mode.exact),
@@ -131,8 +142,16 @@ def _nominal_dict(result, analysis, c, unidentified) -> dict:
         "line": c.line,
         "passed": result.passed,
         "level": result.level,
-        "flight": {"V": c.V, "rho": c.rho, "g": c.g, "CL": c.CL, "CL_given": c.CL_given, "axes": c.axes,
-                   "alpha0_deg": math.degrees(c.alpha0), "gamma0_deg": math.degrees(c.gamma0)},
+        "flight": {
+            "V": c.V,
+            "rho": c.rho,
+            "g": c.g,
+            "CL": c.CL,
+            "CL_given": c.CL_given,
+            "axes": c.axes,
+            "alpha0_deg": math.degrees(c.alpha0),
+            "gamma0_deg": math.degrees(c.gamma0),
+        },
         "analysed": {"longitudinal": analysis.longitudinal is not None, "lateral": analysis.lateral is not None},
         "nondimensional": {k: number(v) for k, v in analysis.nondimensional.items()},
         "stability_axes": {k: number(v) for k, v in analysis.stability.items()},
@@ -149,8 +168,12 @@ def warning_dict(warning) -> dict:
     """A warning with where it points: the key path as written ('conditions[0].coefficients.Cmq'), line, column."""
     from stabcheck.io.problems import format_path
 
-    return {"message": str(warning), "key": format_path(warning.path) or None, "line": warning.line,
-            "column": warning.column}
+    return {
+        "message": str(warning),
+        "key": format_path(warning.path) or None,
+        "line": warning.line,
+        "column": warning.column,
+    }
 
 
 def error_dict(error) -> dict:
@@ -161,8 +184,13 @@ def error_dict(error) -> dict:
         "column": first.column,
         "file": first.file or error.filename,
         "problems": [
-            {"message": p.message, "line": p.line, "column": p.column, "text": p.format(error.filename),
-             "file": p.file or error.filename}  # an AVL file the aircraft file names, else the file itself
+            {
+                "message": p.message,
+                "line": p.line,
+                "column": p.column,
+                "text": p.format(error.filename),
+                "file": p.file or error.filename,
+            }  # an AVL file the aircraft file names, else the file itself
             for p in error.problems
         ],
     }
@@ -171,8 +199,13 @@ def error_dict(error) -> dict:
 def crash_dict(result) -> dict:
     """An internal error met while checking a file (exit 3): the file was not judged."""
     message = f"{result.path}: {result.crash}"
-    return {"message": message, "line": None, "column": None, "internal": True,
-            "problems": [{"message": result.crash, "line": None, "column": None, "text": message}]}
+    return {
+        "message": message,
+        "line": None,
+        "column": None,
+        "internal": True,
+        "problems": [{"message": result.crash, "line": None, "column": None, "text": message}],
+    }
 
 
 def json_report(results, profile: str = "notes") -> dict:
@@ -185,14 +218,16 @@ def document(results, profile: str = "notes", lazy: bool = False) -> dict:
     grid points as report.json_text.Items, built as they are written."""
     files = []
     for r in results:
-        files.append({
-            "path": r.path,
-            "aircraft": r.aircraft.name if r.aircraft else None,
-            "units": r.aircraft.units if r.aircraft else None,
-            "passed": r.passed,
-            "error": error_dict(r.error) if r.error else (crash_dict(r) if r.crash else None),
-            "conditions": [condition_dict(c, lazy) for c in r.conditions],
-        })  # fmt: skip
+        files.append(
+            {
+                "path": r.path,
+                "aircraft": r.aircraft.name if r.aircraft else None,
+                "units": r.aircraft.units if r.aircraft else None,
+                "passed": r.passed,
+                "error": error_dict(r.error) if r.error else (crash_dict(r) if r.crash else None),
+                "conditions": [condition_dict(c, lazy) for c in r.conditions],
+            }
+        )
     return {
         "schema": SCHEMA,
         "stabcheck_version": __version__,
@@ -200,7 +235,6 @@ def document(results, profile: str = "notes", lazy: bool = False) -> dict:
         "passed": all(r.passed for r in results),
         "files": files,
     }
-
 
 
 def render_report(results, options) -> str:

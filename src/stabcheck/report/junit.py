@@ -32,8 +32,13 @@ def _suite(parent: ET.Element, result) -> ET.Element:
         first = result.error.problems[0]
         if first.line is not None:
             case.set("line", str(first.line))
-        _element(case, "error", "\n".join(p.format(result.path) for p in result.error.problems),
-                 message=first.format(result.path), type="InputError")
+        _element(
+            case,
+            "error",
+            "\n".join(p.format(result.path) for p in result.error.problems),
+            message=first.format(result.path),
+            type="InputError",
+        )
         counts.update(tests=1, errors=1)
     if result.crash is not None:
         case = _element(suite, "testcase", classname=result.path, name="check", file=result.path)
@@ -48,8 +53,13 @@ def _suite(parent: ET.Element, result) -> ET.Element:
                 case.set("line", str(condition.line))
             counts["tests"] += 1
             if check.passed is False:
-                _element(case, "failure", f"{check.message}\nvalue: {check.value} {check.unit}\nlimit: {check.limit} "
-                         f"{check.unit}", message=check.message, type=check.rule)
+                _element(
+                    case,
+                    "failure",
+                    f"{check.message}\nvalue: {check.value} {check.unit}\nlimit: {check.limit} {check.unit}",
+                    message=check.message,
+                    type=check.rule,
+                )
                 counts["failures"] += 1
             elif check.passed is None:
                 _element(case, "skipped", message=check.message)

@@ -26,8 +26,10 @@ def rule_outcomes(point) -> dict:
         if probability is not None and probability.p is not None:
             p, low, high = probability.interval
             below = p < point.min_probability
-            parts.append(f"P(pass) {p:.4g} [{low:.4g}, {high:.4g}] of {probability.n} samples"
-                         + (f" < {point.min_probability:g}" if below else ""))  # fmt: skip
+            parts.append(
+                f"P(pass) {p:.4g} [{low:.4g}, {high:.4g}] of {probability.n} samples"
+                + (f" < {point.min_probability:g}" if below else "")
+            )
             if below:
                 passed = False
         worst = point.worst.get(check.rule)

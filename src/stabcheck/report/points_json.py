@@ -19,15 +19,19 @@ QUANTITIES = ("natural_frequency", "damping_ratio", "period", "time_to_half", "t
 
 def probability_dict(probability) -> dict:
     p, low, high = probability.interval
-    return {"p": number(p), "low": number(low), "high": number(high), "n": probability.n,
-            "passes": probability.passes}  # fmt: skip
+    return {"p": number(p), "low": number(low), "high": number(high), "n": probability.n, "passes": probability.passes}
 
 
 def worst_dict(worst) -> dict:
-    return {"margin": number(worst.margin), "margin_unit": worst.margin_unit,
-            "values": {k: number(v) for k, v in worst.values.items()}, "failed": worst.failed,
-            "found_by": worst.found_by, "sampled_margin": number(worst.sampled_margin),
-            "missed_by_sampling": worst.missed_by_sampling}  # fmt: skip
+    return {
+        "margin": number(worst.margin),
+        "margin_unit": worst.margin_unit,
+        "values": {k: number(v) for k, v in worst.values.items()},
+        "failed": worst.failed,
+        "found_by": worst.found_by,
+        "sampled_margin": number(worst.sampled_margin),
+        "missed_by_sampling": worst.missed_by_sampling,
+    }
 
 
 def point_dict(point) -> dict:
@@ -43,8 +47,10 @@ def point_dict(point) -> dict:
         "problem": point.problem,
         "failed_rules": point.failed_rules,
         "modes": modes,
-        "checks": [{"rule": c.rule, "passed": c.passed, "value": number(c.value), "margin": number(c.margin)}
-                   for c in point.checks],
+        "checks": [
+            {"rule": c.rule, "passed": c.passed, "value": number(c.value), "margin": number(c.margin)}
+            for c in point.checks
+        ],
     }
     if point.probability:
         out["probability"] = {rule: probability_dict(p) for rule, p in point.probability.items()}
@@ -71,8 +77,11 @@ def column_point_dicts(part) -> list[dict]:
     take = np.where(part.ok, part.row, 0)
     names, rows = part.point_names(), part.rows
     columns = [_numbers(rows[:, j]) for j in range(rows.shape[1])]
-    values = [dict(zip(part.names, row, strict=True)) for row in zip(*columns, strict=True)] if columns \
-        else [{} for _ in range(n)]  # fmt: skip
+    values = (
+        [dict(zip(part.names, row, strict=True)) for row in zip(*columns, strict=True)]
+        if columns
+        else [{} for _ in range(n)]
+    )
     passed, levels, failed = part.passed().tolist(), part.levels(), part.failed_rules()
     modes = []
     for name, (keyed, has, chars, words) in part.mode_columns().items():
@@ -82,28 +91,41 @@ def column_point_dicts(part) -> list[dict]:
         imag = [_numbers(eigenvalues.imag[:, j]) for j in range(eigenvalues.shape[1])]
         quantities = [_numbers(chars[q][take]) for q in QUANTITIES]
         modes.append((name, keyed.tolist(), has.tolist(), count, pairs, imag, quantities, words))
-    checks = [(rule, [_PASSED[v] for v in verdict.tolist()], _numbers(value), _numbers(margin))
-              for rule, verdict, value, margin, _ in part.verdicts()]  # fmt: skip
+    checks = [
+        (rule, [_PASSED[v] for v in verdict.tolist()], _numbers(value), _numbers(margin))
+        for rule, verdict, value, margin, _ in part.verdicts()
+    ]
     ok = part.ok.tolist()
     out = []
     for i in range(n):
-        record: dict = {"name": names[i], "values": values[i], "passed": passed[i], "level": levels[i],
-                        "problem": part.problems.get(i), "failed_rules": failed[i], "modes": {},
-                        "checks": []}  # fmt: skip
+        record: dict = {
+            "name": names[i],
+            "values": values[i],
+            "passed": passed[i],
+            "level": levels[i],
+            "problem": part.problems.get(i),
+            "failed_rules": failed[i],
+            "modes": {},
+            "checks": [],
+        }
         if ok[i]:
             found = record["modes"]
             for name, keyed, has, count, real, imag, quantities, words in modes:
                 if not keyed[i]:
                     continue
                 if has[i]:
-                    mode = {"eigenvalues": [[real[j][i], imag[j][i]] for j in range(count[i])],
-                            **{q: quantities[k][i] for k, q in enumerate(QUANTITIES)}}  # fmt: skip
+                    mode = {
+                        "eigenvalues": [[real[j][i], imag[j][i]] for j in range(count[i])],
+                        **{q: quantities[k][i] for k, q in enumerate(QUANTITIES)},
+                    }
                 else:
                     mode = dict.fromkeys(("eigenvalues", *QUANTITIES))
                 mode["identification"] = words[i]
                 found[name] = mode
-            record["checks"] = [{"rule": rule, "passed": verdict[i], "value": value[i], "margin": margin[i]}
-                                for rule, verdict, value, margin in checks]  # fmt: skip
+            record["checks"] = [
+                {"rule": rule, "passed": verdict[i], "value": value[i], "margin": margin[i]}
+                for rule, verdict, value, margin in checks
+            ]
         out.append(record)
     return out
 
@@ -118,10 +140,14 @@ def envelope_dict(envelope, lazy: bool = False) -> dict:
     report.json_text.Items that builds their records part by part as they are written."""
     out: dict = {"sweep": {path: list(values) for path, values in envelope.axes}}
     if envelope.parameters:
-        out["uncertainty"] = {"parameters": list(envelope.parameters), "samples": envelope.samples,
-                              "seed": envelope.seed, "min_probability": envelope.min_probability,
-                              "worst_case": envelope.worst_case,
-                              "redrawn": sum(p.redrawn for p in envelope.points)}  # fmt: skip
+        out["uncertainty"] = {
+            "parameters": list(envelope.parameters),
+            "samples": envelope.samples,
+            "seed": envelope.seed,
+            "min_probability": envelope.min_probability,
+            "worst_case": envelope.worst_case,
+            "redrawn": sum(p.redrawn for p in envelope.points),
+        }
     out["points_passed"] = envelope.passed
     if lazy:
         from stabcheck.report.json_text import Items

@@ -60,8 +60,14 @@ def points_table(envelope) -> Table:
     for point in envelope.points:
         sp, dr, roll = (_exact(point, m) for m in (SHORT_PERIOD, DUTCH_ROLL, ROLL_SUBSIDENCE))
         cells = [f"{point.values[n]:g}" for n in names]
-        cells += [fmt(sp and sp.natural_frequency), fmt(sp and sp.damping_ratio), fmt(dr and dr.natural_frequency),
-                  fmt(dr and dr.damping_ratio), fmt(roll and roll.time_constant), _spiral(point)]  # fmt: skip
+        cells += [
+            fmt(sp and sp.natural_frequency),
+            fmt(sp and sp.damping_ratio),
+            fmt(dr and dr.natural_frequency),
+            fmt(dr and dr.damping_ratio),
+            fmt(roll and roll.time_constant),
+            _spiral(point),
+        ]
         if graded:
             cells.append("—" if point.level is None else str(point.level))
         table.add_row(*cells, _verdict(point))
@@ -73,8 +79,12 @@ def worst_lines(envelope) -> list[Text]:
     for rule, (point, check) in envelope.worst_points().items():
         word = "PASS" if check.passed else "FAIL"
         where = " ".join(f"{k}={v:g}" for k, v in point.values.items())
-        out.append(Text(f"worst {rule} at {where}: {word}, {margin_text(check.margin, check.margin_unit)} "
-                        f"({check.message})", style="green" if check.passed else "bold red"))  # fmt: skip
+        out.append(
+            Text(
+                f"worst {rule} at {where}: {word}, {margin_text(check.margin, check.margin_unit)} ({check.message})",
+                style="green" if check.passed else "bold red",
+            )
+        )
     return out
 
 
@@ -96,8 +106,9 @@ def probability_table(envelope) -> Table:
             low_p = p is not None and rule != ALL_RULES and p < envelope.min_probability
             style = "bold red" if low_p or (worst is not None and worst.failed) else ""
             cells = [] if single else [" ".join(f"{k}={v:g}" for k, v in point.values.items())]
-            table.add_row(*cells, Text(rule, style=style), fmt(p, 4), f"{fmt(low, 4)}–{fmt(high, 4)}",
-                          Text(text, style=style))  # fmt: skip
+            table.add_row(
+                *cells, Text(rule, style=style), fmt(p, 4), f"{fmt(low, 4)}–{fmt(high, 4)}", Text(text, style=style)
+            )
     return table
 
 
@@ -116,8 +127,12 @@ def render(cond, console) -> None:
     if envelope.parameters:
         redrawn = sum(p.redrawn for p in envelope.points)
         console.print(probability_table(envelope))
-        console.print(Text(f"redrawn samples (a normal draw of the wrong sign): {redrawn}; P(pass) below "
-                           f"{envelope.min_probability:g} fails"))  # fmt: skip
+        console.print(
+            Text(
+                f"redrawn samples (a normal draw of the wrong sign): {redrawn}; P(pass) below "
+                f"{envelope.min_probability:g} fails"
+            )
+        )
         if not envelope.worst_case:
             console.print(Text("worst case not searched (--worst-case)", style="dim"))
     for point in envelope.points:

@@ -35,8 +35,14 @@ class ProgressBar:
         from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
         console = Console(file=self.stream, markup=False, highlight=False)
-        self._progress = Progress(TextColumn("conditions"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
-                                  console=console, transient=True)  # fmt: skip
+        self._progress = Progress(
+            TextColumn("conditions"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TimeRemainingColumn(),
+            console=console,
+            transient=True,
+        )
         self._task = self._progress.add_task("check", total=total)
         self._progress.start()
 

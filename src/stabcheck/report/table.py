@@ -73,8 +73,18 @@ def modes_table(analysis) -> Table:
         # The identification word goes on the second row, so the mode column stays narrow.
         word = "" if mode.identification == "normal" else mode.identification + ("?" if mode.ambiguous else "")
         e = mode.exact
-        rows.append((label, "exact", _roots(e), fmt(e and e.natural_frequency), fmt(e and e.damping_ratio),
-                     fmt(e and e.period), _time(e), ""))  # fmt: skip
+        rows.append(
+            (
+                label,
+                "exact",
+                _roots(e),
+                fmt(e and e.natural_frequency),
+                fmt(e and e.damping_ratio),
+                fmt(e and e.period),
+                _time(e),
+                "",
+            )
+        )
         a = mode.asymptotic
         c = a.characteristics
         if c is None:
@@ -84,13 +94,29 @@ def modes_table(analysis) -> Table:
         damping = fmt(a.damping_ratio if a.damping_ratio is not None else c.damping_ratio)
         if name in UNDAMPED_AT_ORDER and a.damping_ratio is None and c.oscillatory:
             damping = "—" + UNDAMPED_AT_ORDER[name]
-        rows.append((Text(word, style="yellow"), "notes", _roots(c), fmt(frequency), damping, fmt(c.period),
-                     _time(c), fmt_error(a.error)))  # fmt: skip
+        rows.append(
+            (
+                Text(word, style="yellow"),
+                "notes",
+                _roots(c),
+                fmt(frequency),
+                damping,
+                fmt(c.period),
+                _time(c),
+                fmt_error(a.error),
+            )
+        )
     rows += _unidentified_rows(analysis)
     headers: tuple[tuple[str, JustifyMethod], ...] = (
-        ("mode", "left"), ("", "left"), ("λ 1/s", "right"), ("ωn", "right"), ("ζ", "right"), ("T s", "right"),
-        ("time s", "right"), ("err", "right"),
-    )  # fmt: skip
+        ("mode", "left"),
+        ("", "left"),
+        ("λ 1/s", "right"),
+        ("ωn", "right"),
+        ("ζ", "right"),
+        ("T s", "right"),
+        ("time s", "right"),
+        ("err", "right"),
+    )
     for index, (header, justify) in enumerate(headers):
         if index < 2:  # labels wrap at spaces (long words fold) on a narrow terminal
             table.add_column(header, justify=justify, overflow="fold", min_width=(7, 5)[index])
@@ -143,8 +169,11 @@ SHAPE_RATIOS = {"phi/beta": "|φ/β|", "u/V per theta": "u/V÷θ"}
 
 def shapes_table(analysis, motion: str) -> Table | None:
     """Mode shapes of one motion: each component over the largest, magnitude∠phase [deg], and the usual ratio."""
-    names = [n for n in _mode_names(analysis) if analysis.modes.get(n) is not None
-             and analysis.modes[n].shape is not None and MOTION_OF[n] == motion]  # fmt: skip
+    names = [
+        n
+        for n in _mode_names(analysis)
+        if analysis.modes.get(n) is not None and analysis.modes[n].shape is not None and MOTION_OF[n] == motion
+    ]
     if not names:
         return None
     table = Table(box=box.SIMPLE_HEAD, pad_edge=False, padding=(0, 1, 0, 0), show_edge=False)
@@ -186,13 +215,13 @@ def nondimensional_table(analysis) -> Table:
     return table
 
 
-def render(results, console: Console, show_nondimensional: bool = False, show_shapes: bool = False,
-           excluded: int = 0) -> None:
+def render(
+    results, console: Console, show_nondimensional: bool = False, show_shapes: bool = False, excluded: int = 0
+) -> None:
     for result in results:
         if result.error is not None or result.crash is not None:
             what = "could not be checked" if result.crash is None else "met an internal error"
-            console.print(Text(f"{printable(result.path)}: {what} (see the message on stderr)",
-                               style="bold red"))  # fmt: skip
+            console.print(Text(f"{printable(result.path)}: {what} (see the message on stderr)", style="bold red"))
             console.print()
             continue
         console.print(Text(printable(f"{result.aircraft.name} — {result.path}"), style="bold"))

@@ -48,8 +48,10 @@ __all__ = ["REGISTRY", "RULES", "Check", "Grading", "GradingStack", "Rule", "eva
 def evaluate_rules(inputs, config: _config.Config, grading: GradingStack) -> list:
     """Every rule of ``config`` on N conditions (physics.rule_inputs.RuleInputs), then the safety post-check of SPEC
     section 1.6 (rules/safety.py): one rules.base.Verdicts per rule, in the configuration's order."""
-    verdicts = [REGISTRY[rule_id].evaluate_stack(inputs, REGISTRY[rule_id], options, grading)
-                for rule_id, options in config.rules.items()]  # fmt: skip
+    verdicts = [
+        REGISTRY[rule_id].evaluate_stack(inputs, REGISTRY[rule_id], options, grading)
+        for rule_id, options in config.rules.items()
+    ]
     return enforce_safety(inputs, verdicts)
 
 

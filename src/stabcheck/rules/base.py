@@ -130,16 +130,35 @@ class Verdicts:
     def before_changes(self) -> None:
         """Keep the rule's own verdicts (what its messages describe) before a post-check changes them."""
         if self.base is None:
-            self.base = Verdicts(self.rule_id, self.passed.copy(), self.value.copy(), self.limit.copy(),
-                                 self.margin.copy(), self.level.copy(), self.case, self.unit.copy(),
-                                 self.margin_unit.copy(), self.units, self.extra)  # fmt: skip
+            self.base = Verdicts(
+                self.rule_id,
+                self.passed.copy(),
+                self.value.copy(),
+                self.limit.copy(),
+                self.margin.copy(),
+                self.level.copy(),
+                self.case,
+                self.unit.copy(),
+                self.margin_unit.copy(),
+                self.units,
+                self.extra,
+            )
 
     @classmethod
     def empty(cls, rule: Rule, n: int) -> Verdicts:
         units = [rule.unit, None]
-        return cls(rule.id, np.full(n, NOT_EVALUATED, np.int8), np.full(n, np.nan), np.full(n, np.nan),
-                   np.full(n, np.nan), np.zeros(n, np.int8), np.full(n, ABSENT, np.int8), np.zeros(n, np.int8),
-                   np.ones(n, np.int8), units)  # fmt: skip
+        return cls(
+            rule.id,
+            np.full(n, NOT_EVALUATED, np.int8),
+            np.full(n, np.nan),
+            np.full(n, np.nan),
+            np.full(n, np.nan),
+            np.zeros(n, np.int8),
+            np.full(n, ABSENT, np.int8),
+            np.zeros(n, np.int8),
+            np.ones(n, np.int8),
+            units,
+        )
 
     def code(self, unit: str | None) -> int:
         """The index of ``unit`` in ``units`` (added when new)."""
@@ -147,12 +166,19 @@ class Verdicts:
             self.units.append(unit)
         return self.units.index(unit)
 
-    def set(self, mask, passed=None, value=None, limit=None, margin=None, level=None, case=None, unit="",
-            margin_unit="") -> None:
+    def set(
+        self, mask, passed=None, value=None, limit=None, margin=None, level=None, case=None, unit="", margin_unit=""
+    ) -> None:
         """Fill the rows of ``mask`` (arrays or scalars; an omitted field is left as it is)."""
         mask = np.asarray(mask, bool)
-        for name, x in (("passed", passed), ("value", value), ("limit", limit), ("margin", margin),
-                        ("level", level), ("case", case)):  # fmt: skip
+        for name, x in (
+            ("passed", passed),
+            ("value", value),
+            ("limit", limit),
+            ("margin", margin),
+            ("level", level),
+            ("case", case),
+        ):
             if x is not None:
                 target = getattr(self, name)
                 target[mask] = np.broadcast_to(x, target.shape)[mask]
@@ -179,9 +205,20 @@ class Verdicts:
         passed = {PASS: True, FAIL: False}.get(int(self.passed[i]))
         level = int(self.level[i]) or None
         details = () if rule.details is None or case < 0 else rule.details(self.base or self, i)
-        return Check(rule.id, passed, _none(self.value[i]), _none(self.limit[i]), self.units[self.unit[i]],
-                     message, rule.mode, rule.source, level, _none(self.margin[i]),
-                     self.units[self.margin_unit[i]], details)  # fmt: skip
+        return Check(
+            rule.id,
+            passed,
+            _none(self.value[i]),
+            _none(self.limit[i]),
+            self.units[self.unit[i]],
+            message,
+            rule.mode,
+            rule.source,
+            level,
+            _none(self.margin[i]),
+            self.units[self.margin_unit[i]],
+            details,
+        )
 
 
 def shared_message(rule: Rule, case: int, analysis) -> str:
@@ -264,8 +301,10 @@ def frequency_and_damping(chars: dict) -> tuple[np.ndarray, np.ndarray]:
         omega = np.sqrt(np.where(two, product, np.nan))
         zeta = -(r0 + r1) / (2 * omega)
     oscillatory = chars["oscillatory"]
-    return (np.where(oscillatory, chars["natural_frequency"], np.where(two, omega, np.nan)),
-            np.where(oscillatory, chars["damping_ratio"], np.where(two, zeta, np.nan)))  # fmt: skip
+    return (
+        np.where(oscillatory, chars["natural_frequency"], np.where(two, omega, np.nan)),
+        np.where(oscillatory, chars["damping_ratio"], np.where(two, zeta, np.nan)),
+    )
 
 
 def number(x) -> float | None:

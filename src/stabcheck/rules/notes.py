@@ -56,8 +56,16 @@ def real_part(strict: bool):
         sigma, suffix = stability_margin(inputs, rule, chars, coupled)
         with np.errstate(invalid="ignore"):
             passed = sigma < limit if strict else sigma <= limit
-        v.set(ok, passed=_pass(ok, passed), value=sigma, limit=limit, margin=limit - sigma, case=JUDGED, unit="1/s",
-              margin_unit="1/s")  # fmt: skip
+        v.set(
+            ok,
+            passed=_pass(ok, passed),
+            value=sigma,
+            limit=limit,
+            margin=limit - sigma,
+            case=JUDGED,
+            unit="1/s",
+            margin_unit="1/s",
+        )
         v.extra["suffix"] = suffix
         return v
 
@@ -82,10 +90,23 @@ def damped_period(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
         omega_d = np.where(oscillatory, 2 * math.pi / period, 0.0)
         margin = 2 * math.pi / limit - omega_d
         divergent = ok & ~oscillatory & (sigma > 0)
-    v.set(ok & oscillatory, passed=np.where(period >= limit, PASS, FAIL), value=period, limit=limit, margin=margin,
-          case=JUDGED, margin_unit="rad/s")  # fmt: skip
-    v.set(ok & ~oscillatory & ~divergent, passed=PASS, limit=limit, margin=margin, case=NOT_OSCILLATORY,
-          margin_unit="rad/s")  # fmt: skip
+    v.set(
+        ok & oscillatory,
+        passed=np.where(period >= limit, PASS, FAIL),
+        value=period,
+        limit=limit,
+        margin=margin,
+        case=JUDGED,
+        margin_unit="rad/s",
+    )
+    v.set(
+        ok & ~oscillatory & ~divergent,
+        passed=PASS,
+        limit=limit,
+        margin=margin,
+        case=NOT_OSCILLATORY,
+        margin_unit="rad/s",
+    )
     # A divergence never passes: the margin is the divergence rate, negative (SPEC section 1.6).
     v.set(divergent, passed=FAIL, limit=limit, margin=-sigma, case=DIVERGENT, margin_unit="1/s")
     v.extra["sigma"] = sigma
@@ -114,8 +135,15 @@ def roll_damping(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
     ok = ~np.isnan(lp)
     v.set(~ok, limit=limit, case=ABSENT)
     with np.errstate(invalid="ignore"):
-        v.set(ok, passed=np.where(lp < limit, PASS, FAIL), value=lp, limit=limit, margin=limit - lp, case=JUDGED,
-              margin_unit="-")  # fmt: skip
+        v.set(
+            ok,
+            passed=np.where(lp < limit, PASS, FAIL),
+            value=lp,
+            limit=limit,
+            margin=limit - lp,
+            case=JUDGED,
+            margin_unit="-",
+        )
     return v
 
 
@@ -135,8 +163,15 @@ def time_to_double(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
     has = ~np.isnan(double)
     margin = LN2 / limit - sigma
     v.set(ok & ~has, passed=PASS, limit=limit, margin=margin, case=NO_DOUBLE, margin_unit="1/s")
-    v.set(ok & has, passed=np.where(double >= limit, PASS, FAIL), value=double, limit=limit, margin=margin,
-          case=JUDGED, margin_unit="1/s")  # fmt: skip
+    v.set(
+        ok & has,
+        passed=np.where(double >= limit, PASS, FAIL),
+        value=double,
+        limit=limit,
+        margin=margin,
+        case=JUDGED,
+        margin_unit="1/s",
+    )
     v.extra["sigma"], v.extra["coupled"] = sigma, coupled
     return v
 
@@ -156,15 +191,44 @@ STRICT, NOT_STRICT = real_part(strict=True), real_part(strict=False)
 RULES = (
     Rule("phugoid-stable", PHUGOID, "1/s", "notes §1.4", "every phugoid root has Re λ < 0", *STRICT),
     Rule("short-period-stable", SHORT_PERIOD, "1/s", "notes §1.4", "every short-period root has Re λ < 0", *STRICT),
-    Rule("short-period-period", SHORT_PERIOD, "s", "notes §1.4, PIO", "damped period ≥ 1.25 s", damped_period,
-         damped_period_message),
-    Rule("dutch-roll-not-divergent", DUTCH_ROLL, "1/s", "notes §1.5", "every Dutch-roll root has Re λ ≤ 0",
-         *NOT_STRICT),
-    Rule("dutch-roll-period", DUTCH_ROLL, "s", "notes §1.5, PIO", "damped period ≥ 1.25 s", damped_period,
-         damped_period_message),
-    Rule("roll-damping", None, "-", "notes §1.5", "lp = Lp/(ρVSb²) < 0, stability axes", roll_damping,
-         roll_damping_message),
+    Rule(
+        "short-period-period",
+        SHORT_PERIOD,
+        "s",
+        "notes §1.4, PIO",
+        "damped period ≥ 1.25 s",
+        damped_period,
+        damped_period_message,
+    ),
+    Rule(
+        "dutch-roll-not-divergent", DUTCH_ROLL, "1/s", "notes §1.5", "every Dutch-roll root has Re λ ≤ 0", *NOT_STRICT
+    ),
+    Rule(
+        "dutch-roll-period",
+        DUTCH_ROLL,
+        "s",
+        "notes §1.5, PIO",
+        "damped period ≥ 1.25 s",
+        damped_period,
+        damped_period_message,
+    ),
+    Rule(
+        "roll-damping",
+        None,
+        "-",
+        "notes §1.5",
+        "lp = Lp/(ρVSb²) < 0, stability axes",
+        roll_damping,
+        roll_damping_message,
+    ),
     Rule("roll-subsidence-stable", ROLL_SUBSIDENCE, "1/s", "notes §1.5", "roll root λ < 0", *STRICT),
-    Rule("spiral-time-to-double", SPIRAL, "s", "notes §1.5", "stable, or time to double ≥ 20 s", time_to_double,
-         time_to_double_message),
-)  # fmt: skip
+    Rule(
+        "spiral-time-to-double",
+        SPIRAL,
+        "s",
+        "notes §1.5",
+        "stable, or time to double ≥ 20 s",
+        time_to_double,
+        time_to_double_message,
+    ),
+)

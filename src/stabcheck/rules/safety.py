@@ -88,8 +88,10 @@ class DirectionalWhy:
         self.roots = roots
 
     def text(self, i: int) -> str:
-        return (f"the aircraft is directionally unstable (Nv < 0) with a divergent lateral root "
-                f"λ = {_root_text(complex(self.roots[i]))} 1/s, whatever its roots are named")  # fmt: skip
+        return (
+            f"the aircraft is directionally unstable (Nv < 0) with a divergent lateral root "
+            f"λ = {_root_text(complex(self.roots[i]))} 1/s, whatever its roots are named"
+        )
 
 
 def enforce_safety(inputs, verdicts: list) -> list:
@@ -116,10 +118,23 @@ def enforce_safety(inputs, verdicts: list) -> list:
             continue
         roots, owner = inputs.roots[motion], inputs.owner[motion]
         # per owner: which rules' failures cover it, which rules' passes allow it, and the rule to fail
-        cover = np.array([[v.rule.mode in COVERING.get(name or "", ()) or (name is None and k in of_motion)
-                           for k, v in enumerate(verdicts)] for name in names], dtype=bool)  # fmt: skip
-        allow = np.array([[v.rule.id in TIME_TO_DOUBLE_RULES.get(name or "", ()) and v.rule.mode == name
-                           for v in verdicts] for name in names], dtype=bool)  # fmt: skip
+        cover = np.array(
+            [
+                [
+                    v.rule.mode in COVERING.get(name or "", ()) or (name is None and k in of_motion)
+                    for k, v in enumerate(verdicts)
+                ]
+                for name in names
+            ],
+            dtype=bool,
+        )
+        allow = np.array(
+            [
+                [v.rule.id in TIME_TO_DOUBLE_RULES.get(name or "", ()) and v.rule.mode == name for v in verdicts]
+                for name in names
+            ],
+            dtype=bool,
+        )
         chosen_rules = []
         for name in names:
             wanted = STABILITY_RULES.get(name or "", ())

@@ -59,8 +59,14 @@ class MassFile:
     def imperial(self) -> dict:
         """m [slug], cg [ft], A B C E [slug ft^2]: the mass block of a ``units: imperial`` file."""
         inertia = SLUG * FOOT**2
-        return {"m": self.mass / SLUG, "cg": tuple(x / FOOT for x in self.cg), "A": self.Ixx / inertia,
-                "B": self.Iyy / inertia, "C": self.Izz / inertia, "E": self.Ixz / inertia}  # fmt: skip
+        return {
+            "m": self.mass / SLUG,
+            "cg": tuple(x / FOOT for x in self.cg),
+            "A": self.Ixx / inertia,
+            "B": self.Iyy / inertia,
+            "C": self.Izz / inertia,
+            "E": self.Ixz / inertia,
+        }
 
     def si(self) -> dict:
         """m [kg], cg [m], A B C E [kg m^2]: the mass block of a ``units: SI`` file."""
@@ -136,8 +142,11 @@ def read_mass(text: str, filename: str) -> MassFile:
             elif key in _UNIT_LINES:
                 name = " ".join(words[1:])
                 if name not in _UNIT_LINES[key]:
-                    fail(f"{key}: expected a unit name after the number ({', '.join(_UNIT_LINES[key])}), "
-                         f"found {name or 'none'!r}", number)  # fmt: skip
+                    fail(
+                        f"{key}: expected a unit name after the number ({', '.join(_UNIT_LINES[key])}), "
+                        f"found {name or 'none'!r}",
+                        number,
+                    )
                 else:
                     units[key] = (value, _UNIT_LINES[key][name])
             else:
@@ -178,10 +187,21 @@ def read_mass(text: str, filename: str) -> MassFile:
     g = constants["g"] * l_si / t_si**2 if "g" in constants else None  # g, rho are in the named units
     rho = constants["rho"] * m_si / l_si**3 if "rho" in constants else None
     return MassFile(
-        filename=filename, mass=total * mass, cg=tuple(x * length for x in cg), Ixx=ixx * inertia, Iyy=iyy * inertia,
-        Izz=izz * inertia, Ixz=ixz * inertia, Ixy=ixy * inertia, Iyz=iyz * inertia, length_unit=length,
-        mass_unit=mass, g=g, rho=rho, items=len(rows),
-    )  # fmt: skip
+        filename=filename,
+        mass=total * mass,
+        cg=tuple(x * length for x in cg),
+        Ixx=ixx * inertia,
+        Iyy=iyy * inertia,
+        Izz=izz * inertia,
+        Ixz=ixz * inertia,
+        Ixy=ixy * inertia,
+        Iyz=iyz * inertia,
+        length_unit=length,
+        mass_unit=mass,
+        g=g,
+        rho=rho,
+        items=len(rows),
+    )
 
 
 def inertia_in_stability_axes(A: float, C: float, E: float, alpha: float) -> tuple[float, float, float]:
@@ -194,5 +214,8 @@ def inertia_in_stability_axes(A: float, C: float, E: float, alpha: float) -> tup
     """
     a = math.radians(alpha)
     c, s = math.cos(a), math.sin(a)
-    return (A * c * c - 2 * E * s * c + C * s * s, A * s * s + 2 * E * s * c + C * c * c,
-            E * math.cos(2 * a) - (C - A) * math.sin(2 * a) / 2)  # fmt: skip
+    return (
+        A * c * c - 2 * E * s * c + C * s * s,
+        A * s * s + 2 * E * s * c + C * c * c,
+        E * math.cos(2 * a) - (C - A) * math.sin(2 * a) / 2,
+    )

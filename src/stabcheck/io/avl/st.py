@@ -21,11 +21,21 @@ from stabcheck.records import field, record
 # AVL's rates are p' b/2V, q' c/2V, r' b/2V and its Cl', Cn' are stability-axis moments,
 # the normalisation and axes of section 2.1, so the numbers are taken as they stand.
 COEFFICIENT_NAMES = {
-    "CLa": "CLa", "CDa": "CDa", "Cma": "Cma", "CLq": "CLq", "Cmq": "Cmq",
-    "CYb": "CYb", "Clb": "Clb", "Cnb": "Cnb",
-    "CYp": "CYp", "Clp": "Clp", "Cnp": "Cnp",
-    "CYr": "CYr", "Clr": "Clr", "Cnr": "Cnr",
-}  # fmt: skip
+    "CLa": "CLa",
+    "CDa": "CDa",
+    "Cma": "Cma",
+    "CLq": "CLq",
+    "Cmq": "Cmq",
+    "CYb": "CYb",
+    "Clb": "Clb",
+    "Cnb": "Cnb",
+    "CYp": "CYp",
+    "Clp": "Clp",
+    "Cnp": "Cnp",
+    "CYr": "CYr",
+    "Clr": "Clr",
+    "Cnr": "Cnr",
+}
 # What every AVL version writes: absence means the file is not (all of) an ST output.
 REQUIRED_HEADER = ("Sref", "Cref", "Bref", "Alpha", "Mach", "CLtot", "CDtot")
 REQUIRED_DERIVATIVES = tuple(k for k in COEFFICIENT_NAMES if k != "CDa")  # CDa only in newer versions
@@ -92,8 +102,11 @@ def read_st(text: str, filename: str) -> StFile:
             continue
         if "stability-axis derivatives" in lowered:
             if section in ("stability", "after"):
-                fail("a second 'Stability-axis derivatives...' section: the file holds more than one run case; "
-                     "write one run case per .st file", number)  # fmt: skip
+                fail(
+                    "a second 'Stability-axis derivatives...' section: the file holds more than one run case; "
+                    "write one run case per .st file",
+                    number,
+                )
                 break
             section = "stability"
             continue
@@ -129,20 +142,30 @@ def read_st(text: str, filename: str) -> StFile:
             column = match.start("value") + 1
             value = parse_number(match.group("value"))
             if value is None:
-                fail(f"expected a finite number after '{match.group('name')} =', found {match.group('value')!r}",
-                     number, column)  # fmt: skip
+                fail(
+                    f"expected a finite number after '{match.group('name')} =', found {match.group('value')!r}",
+                    number,
+                    column,
+                )
                 invalid.add(name)
                 continue
             if name in target:
-                fail(f"{name} is given twice (lines {lines[name]} and {number}): the file holds more than one "
-                     "run case; write one run case per .st file", number, match.start("name") + 1)  # fmt: skip
+                fail(
+                    f"{name} is given twice (lines {lines[name]} and {number}): the file holds more than one "
+                    "run case; write one run case per .st file",
+                    number,
+                    match.start("name") + 1,
+                )
                 continue
             target[name] = value
             lines[name] = number
 
     if section in (None, "body"):
-        fail("no 'Stability-axis derivatives...' section: expected the output of AVL's ST command "
-             "(the SB command's body-axis derivatives are not read)", None)  # fmt: skip
+        fail(
+            "no 'Stability-axis derivatives...' section: expected the output of AVL's ST command "
+            "(the SB command's body-axis derivatives are not read)",
+            None,
+        )
     else:
         missing = [k for k in REQUIRED_HEADER if k not in header and k not in invalid]
         missing += [k for k in REQUIRED_DERIVATIVES if k not in derivatives and k not in invalid]
@@ -166,12 +189,20 @@ def read_st(text: str, filename: str) -> StFile:
             control = slot_names.get(slot.group("slot"), slot.group("slot"))
             controls.setdefault(control, {})[slot.group("coefficient")] = value
     return StFile(
-        filename=filename, coefficients=coefficients, CL=header["CLtot"], alpha=header["Alpha"], mach=header["Mach"],
+        filename=filename,
+        coefficients=coefficients,
+        CL=header["CLtot"],
+        alpha=header["Alpha"],
+        mach=header["Mach"],
         reference={"S": header["Sref"], "c": header["Cref"], "b": header["Bref"]},
-        reference_point=tuple(header.get(k, 0.0) for k in ("Xref", "Yref", "Zref")), controls=controls,
-        neutral_point=derivatives.get("Xnp"), spiral_ratio=spiral_ratio, span_efficiency=header.get("e"),
-        values={**header, **derivatives}, lines=lines,
-    )  # fmt: skip
+        reference_point=tuple(header.get(k, 0.0) for k in ("Xref", "Yref", "Zref")),
+        controls=controls,
+        neutral_point=derivatives.get("Xnp"),
+        spiral_ratio=spiral_ratio,
+        span_efficiency=header.get("e"),
+        values={**header, **derivatives},
+        lines=lines,
+    )
 
 
 def missing_coefficients(st: StFile, given: set[str], required=None) -> list[str]:

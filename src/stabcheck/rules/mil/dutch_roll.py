@@ -63,8 +63,9 @@ def required_damping(options: dict, grading, level: int, omega, coupling):
     With one rules.Grading and scalar omega, coupling: that one value (a float).
     """
     if not isinstance(grading, GradingStack):
-        one = required_damping(options, GradingStack.of([grading]), level, np.array([omega], float),
-                               np.array([coupling], float))  # fmt: skip
+        one = required_damping(
+            options, GradingStack.of([grading]), level, np.array([omega], float), np.array([coupling], float)
+        )
         return float(one[0])
     k = level - 1
     zeta_min = per_class(options["min-damping-ratio"], grading)[:, k]
@@ -117,5 +118,14 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     return graded_message(level, grading, measured, band, grading.where)
 
 
-RULE = Rule("mil-dutch-roll", DUTCH_ROLL, "-", "MIL-F-8785C §3.3.1.1, Table VI", "ζd, ζdωnd, ωnd within Table VI",
-            check, message, graded=True, needs=("class", "category"))
+RULE = Rule(
+    "mil-dutch-roll",
+    DUTCH_ROLL,
+    "-",
+    "MIL-F-8785C §3.3.1.1, Table VI",
+    "ζd, ζdωnd, ωnd within Table VI",
+    check,
+    message,
+    graded=True,
+    needs=("class", "category"),
+)

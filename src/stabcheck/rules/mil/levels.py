@@ -47,11 +47,11 @@ class GradingStack:
     @classmethod
     def of(cls, gradings) -> GradingStack:
         gradings = [g or Grading() for g in gradings]
-        return cls(np.array([CLASSES.index(g.aircraft_class) if g.aircraft_class in CLASSES else -1
-                             for g in gradings], int),
-                   np.array([CATEGORIES.index(g.category) if g.category in CATEGORIES else -1 for g in gradings],
-                            int),
-                   gradings[0].required_level if gradings else 1)  # fmt: skip
+        return cls(
+            np.array([CLASSES.index(g.aircraft_class) if g.aircraft_class in CLASSES else -1 for g in gradings], int),
+            np.array([CATEGORIES.index(g.category) if g.category in CATEGORIES else -1 for g in gradings], int),
+            gradings[0].required_level if gradings else 1,
+        )
 
     def row(self, i: int) -> Grading:
         k, c = int(self.aircraft_class[i]), int(self.category[i])
@@ -95,14 +95,23 @@ def band_level(level: int) -> int:
     return min(level, LEVELS[-1])
 
 
-def graded(v: Verdicts, mask, grading: GradingStack, level, value, limit, margin, case, unit=None,
-           margin_unit=None) -> None:
+def graded(
+    v: Verdicts, mask, grading: GradingStack, level, value, limit, margin, case, unit=None, margin_unit=None
+) -> None:
     """Fill graded rows: the Level met, ``passed`` when it is no worse than the required Level."""
     mask = np.asarray(mask, bool)
     level = np.broadcast_to(level, mask.shape)
-    v.set(mask, passed=np.where(level <= grading.required_level, PASS, FAIL), value=value, limit=limit,
-          margin=margin, level=level, case=case, unit=v.rule.unit if unit is None else unit,
-          margin_unit=margin_unit)  # fmt: skip
+    v.set(
+        mask,
+        passed=np.where(level <= grading.required_level, PASS, FAIL),
+        value=value,
+        limit=limit,
+        margin=margin,
+        level=level,
+        case=case,
+        unit=v.rule.unit if unit is None else unit,
+        margin_unit=margin_unit,
+    )
 
 
 def graded_message(level: int, grading: Grading, measured: str, band, where: str) -> str:

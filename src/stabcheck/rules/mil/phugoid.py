@@ -75,8 +75,18 @@ def check(inputs, rule: Rule, options: dict, grading):
         _, zeta = frequency_and_damping(chars)
         zeta_limit = np.array([*zeta_min, np.nan])[np.clip(o_level - 1, 0, 2)]
         graded(v, rest & (o_level < 3), grading, o_level, zeta, zeta_limit, o_margin, OSCILLATORY, None, o_unit)
-        graded(v, rest & (o_level >= 3), grading, o_level, chars["time_to_double"], double_min, o_margin,
-               OSCILLATORY_LEVEL_3, "s", o_unit)  # fmt: skip
+        graded(
+            v,
+            rest & (o_level >= 3),
+            grading,
+            o_level,
+            chars["time_to_double"],
+            double_min,
+            o_margin,
+            OSCILLATORY_LEVEL_3,
+            "s",
+            o_unit,
+        )
     v.extra.update(sigma=sigma, zeta=zeta, third_zeta=frequency_and_damping(third.chars)[1])
     return v
 
@@ -87,14 +97,20 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     case, level = v.case[i], int(v.level[i])
     if case == THIRD:
         sigma, zeta = float(v.extra["sigma"][i]), float(v.extra["third_zeta"][i])
-        measured = (f"phugoid real root λ = {sigma:.3g} 1/s ({'divergent' if sigma > 0 else 'stable'}, §3.2.1.1) "
-                    f"and third oscillatory pair ζ {zeta:.3g} (§3.2.1.2)")  # fmt: skip
+        measured = (
+            f"phugoid real root λ = {sigma:.3g} 1/s ({'divergent' if sigma > 0 else 'stable'}, §3.2.1.1) "
+            f"and third oscillatory pair ζ {zeta:.3g} (§3.2.1.2)"
+        )
         return graded_message(level, grading, measured, lambda k: _band(k, zeta_min, aperiodic_min), "all Classes")
     if case == APERIODIC:
         measured = f"aperiodic speed divergence (split phugoid), T2 {float(v.value[i]):.3g} s, §3.2.1.1"
-        return graded_message(level, grading, measured,
-                              lambda k: "no aperiodic divergence" if k < 3 else f"T2 ≥ {aperiodic_min:g} s",
-                              "all Classes")  # fmt: skip
+        return graded_message(
+            level,
+            grading,
+            measured,
+            lambda k: "no aperiodic divergence" if k < 3 else f"T2 ≥ {aperiodic_min:g} s",
+            "all Classes",
+        )
 
     def band(k):
         return f"ζ ≥ {fmt(zeta_min[k - 1])}" if k < 3 else f"T2 ≥ {double_min:g} s"
@@ -103,8 +119,9 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     if case == OSCILLATORY:
         return graded_message(level, grading, f"ζp {zeta:.3g}", band, "all Classes")
     double = float(v.value[i])
-    measured = ("" if math.isnan(zeta) else f"ζp {zeta:.3g}, ") + ("neutral" if math.isnan(double)
-                                                                   else f"T2 {double:.3g} s")  # fmt: skip
+    measured = ("" if math.isnan(zeta) else f"ζp {zeta:.3g}, ") + (
+        "neutral" if math.isnan(double) else f"T2 {double:.3g} s"
+    )
     return graded_message(level, grading, measured, band, "all Classes")
 
 
@@ -112,5 +129,14 @@ def _band(k: int, zeta_min, aperiodic_min) -> str:
     return f"no divergence, third pair ζ ≥ {fmt(zeta_min[k - 1])}" if k < 3 else f"T2 ≥ {aperiodic_min:g} s"
 
 
-RULE = Rule("mil-phugoid", PHUGOID, "-", "MIL-F-8785C §3.2.1.2", "ζp ≥ 0.04 / ≥ 0 / T2 ≥ 55 s", check, message,
-            graded=True, needs=())
+RULE = Rule(
+    "mil-phugoid",
+    PHUGOID,
+    "-",
+    "MIL-F-8785C §3.2.1.2",
+    "ζp ≥ 0.04 / ≥ 0 / T2 ≥ 55 s",
+    check,
+    message,
+    graded=True,
+    needs=(),
+)

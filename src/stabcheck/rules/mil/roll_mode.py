@@ -68,5 +68,14 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     return graded_message(level, grading, f"τR {float(v.value[i]):.3g} s", band, grading.where)
 
 
-RULE = Rule("mil-roll-mode", ROLL_SUBSIDENCE, "s", "MIL-F-8785C §3.3.1.2, Table VII", "τR within Table VII", check,
-            message, graded=True, needs=("class", "category"))
+RULE = Rule(
+    "mil-roll-mode",
+    ROLL_SUBSIDENCE,
+    "s",
+    "MIL-F-8785C §3.3.1.2, Table VII",
+    "τR within Table VII",
+    check,
+    message,
+    graded=True,
+    needs=("class", "category"),
+)

@@ -44,13 +44,30 @@ def check(inputs, rule: Rule, options: dict, grading):
     product = -mode.chars["sigma"]
     permitted = np.array([bool(options["permitted"][c]) for c in CATEGORIES] + [False])[grading.category]
     omega_d = np.abs(mode.chars["governing"].imag)
-    v.set(pair & ~permitted, passed=FAIL, value=product, level=WORSE_THAN_3, case=NOT_PERMITTED, margin=-omega_d,
-          margin_unit="rad/s")  # fmt: skip
+    v.set(
+        pair & ~permitted,
+        passed=FAIL,
+        value=product,
+        level=WORSE_THAN_3,
+        case=NOT_PERMITTED,
+        margin=-omega_d,
+        margin_unit="rad/s",
+    )
     minimum = options["min-damping-frequency"]
     level = best_level(lambda k: product > minimum[k - 1])
     limit = np.array(minimum, float)[np.minimum(level, 3) - 1]
-    graded(v, pair & permitted, grading, level, product, limit, product - minimum[grading.required_level - 1],
-           JUDGED, None, "rad/s")  # fmt: skip
+    graded(
+        v,
+        pair & permitted,
+        grading,
+        level,
+        product,
+        limit,
+        product - minimum[grading.required_level - 1],
+        JUDGED,
+        None,
+        "rad/s",
+    )
     v.extra["doubtful"] = np.stack([inputs.modes[n].present & inputs.modes[n].ambiguous for n in DOUBTFUL], 1)
     return v
 
@@ -68,8 +85,10 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     product = float(v.value[i])
     where = f"Cat. {grading.category}"
     if case == NOT_PERMITTED:
-        return (f"ζRS ωnRS {product:.3g} rad/s: worse than Level 3 (a coupled roll–spiral oscillation "
-                f"is not permitted in {where})")  # fmt: skip
+        return (
+            f"ζRS ωnRS {product:.3g} rad/s: worse than Level 3 (a coupled roll–spiral oscillation "
+            f"is not permitted in {where})"
+        )
     minimum = options["min-damping-frequency"]
 
     def band(k):
@@ -78,5 +97,14 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     return graded_message(int(v.level[i]), grading, f"ζRS ωnRS {product:.3g} rad/s", band, where)
 
 
-RULE = Rule("mil-roll-spiral", ROLL_SPIRAL, "rad/s", "MIL-F-8785C §3.3.1.4", "ζRS ωnRS > 0.5 / 0.3 / 0.15", check,
-            message, graded=True, needs=("category",))
+RULE = Rule(
+    "mil-roll-spiral",
+    ROLL_SPIRAL,
+    "rad/s",
+    "MIL-F-8785C §3.3.1.4",
+    "ζRS ωnRS > 0.5 / 0.3 / 0.15",
+    check,
+    message,
+    graded=True,
+    needs=("category",),
+)

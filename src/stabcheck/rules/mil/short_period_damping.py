@@ -71,8 +71,7 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     where = f"Cat. {grading.category}"
     level, case = int(v.level[i]), v.case[i]
     if case == DIVERGENT:
-        measured = (f"short-period real root λ = {float(v.value[i]):.3g} 1/s divergent "
-                    "(third oscillatory mode present)")  # fmt: skip
+        measured = f"short-period real root λ = {float(v.value[i]):.3g} 1/s divergent (third oscillatory mode present)"
         return graded_message(level, grading, measured, lambda k: "no divergence", where)
 
     def band(k):
@@ -80,8 +79,7 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
 
     prefix = THIRD_PREFIX if v.extra["third"][i] else ""
     if case == NO_DAMPING:
-        return graded_message(level, grading, f"{prefix}short period divergent (real roots of both signs)", band,
-                              where)  # fmt: skip
+        return graded_message(level, grading, f"{prefix}short period divergent (real roots of both signs)", band, where)
     return graded_message(level, grading, f"{prefix}ζsp {float(v.extra['zeta'][i]):.3g}", band, where)
 
 
@@ -91,5 +89,14 @@ def _one(grading):
     return GradingStack.of([grading])
 
 
-RULE = Rule("mil-short-period-damping", SHORT_PERIOD, "-", "MIL-F-8785C §3.2.2.1.2, Table IV", "ζsp within Table IV",
-            check, message, graded=True, needs=("category",))
+RULE = Rule(
+    "mil-short-period-damping",
+    SHORT_PERIOD,
+    "-",
+    "MIL-F-8785C §3.2.2.1.2, Table IV",
+    "ζsp within Table IV",
+    check,
+    message,
+    graded=True,
+    needs=("category",),
+)

@@ -34,7 +34,6 @@ n/alpha - minimum [g/rad] instead; a divergent short period: -max Re(lambda)
 [1/s]; n/alpha not positive: n/alpha [g/rad]; with neither CLa nor Zw: none.
 """
 
-
 import numpy as np
 
 from stabcheck.physics import axes
@@ -101,8 +100,13 @@ def check(inputs, rule: Rule, options: dict, grading):
             return np.where((k == 3) & (f > 0), omega > f, omega >= f)
 
         def meets(k):
-            return (~np.isnan(omega) & (load >= load_min[:, k - 1]) & (omega >= np.sqrt(cap_min[:, k - 1] * load))
-                    & above_floor(k) & (np.isnan(upper(k)) | (omega <= upper(k))))  # fmt: skip
+            return (
+                ~np.isnan(omega)
+                & (load >= load_min[:, k - 1])
+                & (omega >= np.sqrt(cap_min[:, k - 1] * load))
+                & above_floor(k)
+                & (np.isnan(upper(k)) | (omega <= upper(k)))
+            )
 
         level = best_level(meets)
         rest = ok & ~is_divergent
@@ -156,14 +160,19 @@ def _message(v, i: int, analysis, options: dict, grading) -> str:
         why = "" if source is None else f" ({SOURCE_TEXT[source]})"
         return f"cannot be evaluated: n/α = {load:.3g} g/rad is not positive{why}"
     if case == DIVERGENT:
-        measured = (f"short-period real root λ = {float(v.extra['divergent'][i]):.3g} 1/s divergent "
-                    "(third oscillatory mode present)")  # fmt: skip
+        measured = (
+            f"short-period real root λ = {float(v.extra['divergent'][i]):.3g} 1/s divergent "
+            "(third oscillatory mode present)"
+        )
         return graded_message(level, grading, measured, lambda k: "no divergence", grading.where)
     cap_min, cap_max, floor, load_min = (limits(x[0]) for x in _bounds(options, GradingStack.of([grading])))
 
     def band(k):
-        text = f"CAP ≥ {fmt(cap_min[k - 1])}" if cap_max[k - 1] is None else \
-            f"{fmt(cap_min[k - 1])} ≤ CAP ≤ {fmt(cap_max[k - 1])}"  # fmt: skip
+        text = (
+            f"CAP ≥ {fmt(cap_min[k - 1])}"
+            if cap_max[k - 1] is None
+            else f"{fmt(cap_min[k - 1])} ≤ CAP ≤ {fmt(cap_max[k - 1])}"
+        )
         if floor[k - 1] > 0:
             text += f", ωsp {'>' if k == 3 else '≥'} {fmt(floor[k - 1])} rad/s"
         if load_min[k - 1] > 0:
@@ -178,6 +187,15 @@ def _message(v, i: int, analysis, options: dict, grading) -> str:
     return graded_message(level, grading, measured, band, grading.where)
 
 
-RULE = Rule("mil-short-period-frequency", SHORT_PERIOD, "rad/s", "MIL-F-8785C §3.2.2.1.1, Figures 1-3",
-            "ωsp and CAP within Figures 1-3", check, message, graded=True, needs=("class", "category", "CLa"),
-            details=details)
+RULE = Rule(
+    "mil-short-period-frequency",
+    SHORT_PERIOD,
+    "rad/s",
+    "MIL-F-8785C §3.2.2.1.1, Figures 1-3",
+    "ωsp and CAP within Figures 1-3",
+    check,
+    message,
+    graded=True,
+    needs=("class", "category", "CLa"),
+    details=details,
+)

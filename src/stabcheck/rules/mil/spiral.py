@@ -68,5 +68,14 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     return graded_message(int(v.level[i]), grading, f"T2 {float(v.value[i]):.3g} s", band, f"Cat. {grading.category}")
 
 
-RULE = Rule("mil-spiral", SPIRAL, "s", "MIL-F-8785C §3.3.1.3, Table VIII", "T2 within Table VIII", check, message,
-            graded=True, needs=("category",))
+RULE = Rule(
+    "mil-spiral",
+    SPIRAL,
+    "s",
+    "MIL-F-8785C §3.3.1.3, Table VIII",
+    "T2 within Table VIII",
+    check,
+    message,
+    graded=True,
+    needs=("category",),
+)

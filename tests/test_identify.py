@@ -17,9 +17,8 @@ import yaml
 from stabcheck.io.aircraft_file import load_text
 from stabcheck.physics.analysis import analyse
 from stabcheck.physics.characteristics import is_real
-from stabcheck.physics.content import CONTENT_WINDOWS, content_fractions
-from stabcheck.physics.mode_codes import MODE_NAMES
-from stabcheck.physics.readings import identify_lateral
+from stabcheck.physics.identification import MODE_NAMES, identify_lateral
+from stabcheck.physics.identification.content import CONTENT_WINDOWS, content_fractions
 from stabcheck.physics.shapes import lateral_scales, longitudinal_scales
 from stabcheck.rules import run_profile
 from tests.conftest import nonempty
@@ -197,9 +196,9 @@ def test_content_weighs_but_does_not_veto_the_only_reading():
 
 def test_mode_codes_index_the_vocabulary_names_in_their_fixed_order():
     # The naming arrays hold a mode as its index into MODE_NAMES (and a word as its index into WORDS): the order
-    # is part of what the arrays mean, so it is written out here, independently of physics/mode_codes.py.
+    # is part of what the arrays mean, so it is written out here, independently of identification/mode_codes.py.
     from stabcheck import vocabulary
-    from stabcheck.physics import mode_codes
+    from stabcheck.physics.identification import WORDS, Mode, Word
 
     assert MODE_NAMES == (
         "phugoid",
@@ -211,17 +210,17 @@ def test_mode_codes_index_the_vocabulary_names_in_their_fixed_order():
         "roll_spiral",
     )
     for code, name in (
-        (mode_codes.PHUGOID, vocabulary.PHUGOID),
-        (mode_codes.SHORT_PERIOD, vocabulary.SHORT_PERIOD),
-        (mode_codes.THIRD_OSCILLATORY, vocabulary.THIRD_OSCILLATORY),
-        (mode_codes.DUTCH_ROLL, vocabulary.DUTCH_ROLL),
-        (mode_codes.ROLL_SUBSIDENCE, vocabulary.ROLL_SUBSIDENCE),
-        (mode_codes.SPIRAL, vocabulary.SPIRAL),
-        (mode_codes.ROLL_SPIRAL, vocabulary.ROLL_SPIRAL),
+        (Mode.PHUGOID, vocabulary.PHUGOID),
+        (Mode.SHORT_PERIOD, vocabulary.SHORT_PERIOD),
+        (Mode.THIRD_OSCILLATORY, vocabulary.THIRD_OSCILLATORY),
+        (Mode.DUTCH_ROLL, vocabulary.DUTCH_ROLL),
+        (Mode.ROLL_SUBSIDENCE, vocabulary.ROLL_SUBSIDENCE),
+        (Mode.SPIRAL, vocabulary.SPIRAL),
+        (Mode.ROLL_SPIRAL, vocabulary.ROLL_SPIRAL),
     ):
         assert MODE_NAMES[code] == name
     assert set(MODE_NAMES) == set(vocabulary.ALL_MODE_NAMES)
-    assert mode_codes.WORDS == (
+    assert WORDS == (
         "normal",
         "split",
         "overdamped",
@@ -231,4 +230,9 @@ def test_mode_codes_index_the_vocabulary_names_in_their_fixed_order():
         "near-repeated",
         "unidentified",
     )
-    assert mode_codes.WORDS[mode_codes.NEAR_REPEATED_WORD] == "near-repeated"
+    assert WORDS[Word.NEAR_REPEATED] == "near-repeated"
+    # The codes are ints (they index and fill numpy arrays), and each enum holds every code once, in order.
+    assert [int(m) for m in Mode] == list(range(-1, len(MODE_NAMES)))
+    assert [int(w) for w in Word] == list(range(-1, len(WORDS)))
+    assert [m.name.lower() for m in Mode if m >= 0] == list(MODE_NAMES)
+    assert np.full(2, Word.NONE).dtype.kind == "i"

@@ -13,7 +13,7 @@ import pytest
 
 from stabcheck.physics import equations
 from stabcheck.physics.characteristics import characteristics
-from stabcheck.physics.readings import identify_lateral, identify_longitudinal
+from stabcheck.physics.identification import identify_lateral, identify_longitudinal
 
 RTOL = 1e-9  # eigen-decomposition of a well-conditioned 4x4 system
 

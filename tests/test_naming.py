@@ -17,7 +17,7 @@ from stabcheck.config import default_config
 from stabcheck.engine import check_file
 from stabcheck.io.aircraft_file import load_file
 from stabcheck.physics.analysis import analyse
-from stabcheck.physics.readings import identify_longitudinal
+from stabcheck.physics.identification import identify_longitudinal
 from stabcheck.rules import run_profile
 from stabcheck.rules.mil.levels import Grading
 

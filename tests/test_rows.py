@@ -59,7 +59,7 @@ def test_partners_equal_the_argmin_over_the_distance_table(rng):
     # pairs.partners reads six distinct entries of the (N, 4, 4) table; the expected pairing is numpy's
     # argmin over the whole table (first on a tie), on roots drawn from few values so ties, repeated roots,
     # real roots and non-finite parts are frequent.
-    from stabcheck.physics import pairs
+    from stabcheck.physics.identification import pairs
 
     n = 50_000
     re = rng.choice([-1.0, -0.5, 0.0, 0.5, 2.0, np.nan, np.inf], (n, 4), p=[0.3, 0.2, 0.1, 0.2, 0.18, 0.01, 0.01])

@@ -25,6 +25,7 @@ import stabcheck
 from stabcheck import engine, records
 from stabcheck.config import default_config, load_config
 from stabcheck.io.aircraft_file import load_file
+from stabcheck.physics.failure import NOT_FINITE, SINGULAR, Failure
 from stabcheck.physics.motion_stack import python_quotient
 from stabcheck.physics.stack import ConditionStack, analyse_stack
 from stabcheck.report.json_report import condition_dict
@@ -199,8 +200,10 @@ def test_a_singular_condition_affects_only_its_own_row():
     with pytest.raises(np.linalg.LinAlgError) as singular:
         m = np.array([[base.mass.m - base.longitudinal["Xudot"], 0.0], [-base.longitudinal["Zudot"], 0.0]])
         np.linalg.solve(m, np.eye(2))
-    assert stacked[17].failure == f"the equations cannot be solved ({singular.value})"
-    assert stacked[40].failure == "t_star is not a finite number"
+    assert stacked[17].failure == Failure(SINGULAR, str(singular.value))
+    assert str(stacked[17].failure) == f"the equations cannot be solved ({singular.value})"
+    assert stacked[40].failure == Failure(NOT_FINITE, "t_star")
+    assert str(stacked[40].failure) == "t_star is not a finite number; the numbers overflow in the analysis"
     assert stacked[42].failure is None
     assert stacked[42].modes["roll_subsidence"].asymptotic.reason == "eq. 12 is undefined: nv = 0"
     for i, result in enumerate(stacked):
@@ -218,7 +221,20 @@ def test_a_singular_file_condition_is_the_file_error_it_was(tmp_path):
     path.write_text(text.replace("Zwdot: 1909.0", f"Zwdot: {mass!r}"), "utf-8")  # m - Zwdot = 0, Xwdot = 0
     result = engine.check_file(str(path))
     assert result.error is not None
-    assert "the equations cannot be solved (Singular matrix)" in str(result.error)
+    message = str(result.error)
+    assert "the equations cannot be solved (Singular matrix)" in message
+    # what happened, not an overflow: the numbers are finite, the mass matrix cannot be inverted
+    assert "the mass matrix of the equations is singular" in message
+    assert "overflow" not in message
+
+
+def test_a_failure_is_a_value_with_one_sentence_per_kind():
+    assert Failure(SINGULAR, "Singular matrix") == Failure(SINGULAR, "Singular matrix")
+    assert str(Failure(SINGULAR, "Singular matrix")) == "the equations cannot be solved (Singular matrix)"
+    assert str(Failure(NOT_FINITE, "an eigenvalue")).startswith("an eigenvalue is not a finite number")
+    assert "singular" not in Failure(NOT_FINITE, "t_star").hint
+    with pytest.raises(ValueError, match="unknown failure kind"):
+        Failure("overflow", "t_star")
 
 
 def test_python_quotient_is_pythons_complex_division():

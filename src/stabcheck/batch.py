@@ -34,6 +34,7 @@ import numpy as np
 
 from stabcheck.config import Config, default_config
 from stabcheck.physics.analysis import ConditionAnalysis
+from stabcheck.physics.failure import Failure
 from stabcheck.physics.stack import CHUNK, ConditionStack, StackAnalysis, analyse_stack, chunks
 from stabcheck.records import field, record
 from stabcheck.rules import Check, Grading, GradingStack, checks_of, evaluate_rules
@@ -44,8 +45,8 @@ class ConditionResult:
     """One flight condition, analysed and checked: ``analysis`` (modes, exact and asymptotic) and ``checks``.
 
     A view of one row of a checked chunk: ``analysis`` and ``checks`` (with their messages) are
-    built from the arrays when first read. ``failure``: why the row could not be checked (its
-    equations cannot be solved, or a number overflowed), else None. ``envelope``: the
+    built from the arrays when first read. ``failure``: the physics.failure.Failure of a row that could not
+    be analysed (its equations cannot be solved, or a number overflowed), else None. ``envelope``: the
     envelope.results.EnvelopeResult of a swept or uncertain condition (SPEC section 5), else None.
     """
 
@@ -58,7 +59,7 @@ class ConditionResult:
         envelope=None,
         *,
         source=None,
-        failure: str | None = None,
+        failure: Failure | None = None,
     ):
         self._analysis, self._checks, self._source, self.failure = analysis, checks, source, failure
         self.envelope = envelope
@@ -221,7 +222,7 @@ CHARACTERISTICS = (
 
 @record
 class StackResult:
-    """Arrays of N checked conditions (see the module docstring); ``failures`` row -> why it failed."""
+    """Arrays of N checked conditions (see the module docstring); ``failures`` row -> its physics.failure.Failure."""
 
     n: int
     failed: np.ndarray

@@ -25,6 +25,7 @@ from stabcheck.io.aircraft_file import STDIN_NAME, InputError, load_file, load_s
 from stabcheck.io.problems import Problem
 from stabcheck.io.walk import STDIN, WalkResult, expand_paths
 from stabcheck.model import Aircraft
+from stabcheck.physics.failure import Failure
 from stabcheck.physics.stack import CHUNK
 from stabcheck.records import record
 from stabcheck.rules import REGISTRY, Grading, needs
@@ -102,7 +103,7 @@ def check_file(
     results = check_conditions(aircraft.conditions, config, gradings, chunk=chunk, jobs=jobs)
     for condition, result in zip(aircraft.conditions, results, strict=True):
         if result.failure is not None:
-            return FileResult(name, error=_overflow(name, condition, result.failure))
+            return FileResult(name, error=_not_analysed(name, condition, result.failure))
     for condition, result, grading in zip(aircraft.conditions, results, gradings, strict=True):
         if condition.envelope is not None:
             from stabcheck.envelope.run import evaluate_envelope
@@ -153,11 +154,9 @@ def missing_inputs(aircraft: Aircraft, config: Config, aircraft_class=None, cate
     return problems
 
 
-def _overflow(path: str, condition, what: str) -> InputError:
-    message = (
-        f"condition {condition.name!r}: {what}; the numbers overflow in the analysis "
-        "(check their magnitudes and the file's units)"
-    )
+def _not_analysed(path: str, condition, failure: Failure) -> InputError:
+    """The input error of a file condition whose analysis failed (physics.failure): what happened, and the hint."""
+    message = f"condition {condition.name!r}: {failure} ({failure.hint})"
     return InputError(path, [Problem(message, (), condition.line, None)])
 
 

@@ -130,8 +130,20 @@ def run_check(
 
         console = Console(markup=False, highlight=False, soft_wrap=False)
         console.on_broken_pipe = broken_pipe  # type: ignore[method-assign]  # rich's own handler exits 1
+    figures, notice = None, None
+    if output_format == "html":  # the command draws the pictures; the report only inlines them
+        from stabcheck.plots.html_figures import html_figures
+
+        figures, notice = html_figures(report.files)
     options = RenderOptions(
-        config.profile, nondimensional, shapes, width=_stdout_width(), console=console, excluded=len(report.excluded)
+        config.profile,
+        nondimensional,
+        shapes,
+        width=_stdout_width(),
+        console=console,
+        excluded=len(report.excluded),
+        figures=figures,
+        notice=notice,
     )
     if output is None:
         write_report(output_format, report.files, options, lambda piece: echo(piece, nl=False))

@@ -1,6 +1,6 @@
 """A chunk of grid points kept as arrays (SPEC section 5): what the reports read without an object per point.
 
-envelope/run.py checks the valid points of a sweep chunk as one stack (engine.check_chunks) and keeps
+envelope/run.py checks the valid points of a sweep chunk as one stack (batch.check_chunks) and keeps
 the checked chunk in a GridColumns. The verdicts, Levels, failed rules and worst points, and the cells
 of the CSV and JSON reports, come from its arrays; ``point(i)`` builds grid point i's
 envelope.results.PointResult (modes, and checks with their messages) only when a report asks for it
@@ -22,25 +22,23 @@ import numpy as np
 
 from stabcheck.envelope.grid import point_name
 from stabcheck.envelope.results import PointMode, PointResult
-from stabcheck.physics import mode_codes as codes
+from stabcheck.physics import identification as codes
 from stabcheck.physics.stack import characteristics_of
 from stabcheck.records import record
 from stabcheck.rules import checks_of
 from stabcheck.rules.base import FAIL, NOT_EVALUATED
 from stabcheck.vocabulary import EXTRA_MODE_NAMES, MODES_OF, MOTIONS, WORSE_THAN_3
 
-UNIDENTIFIED_WORD = codes.WORDS[codes.UNIDENTIFIED_WORD]
+UNIDENTIFIED_WORD = codes.WORDS[codes.Word.UNIDENTIFIED]
 QUANTITIES = ("natural_frequency", "damping_ratio", "period", "time_to_half", "time_to_double", "time_constant")
 EXACT_KEYS = ("count", "eigenvalues", *QUANTITIES)  # what the reports read of a mode's characteristics
 
 
 def analysis_failure(sa, k: int) -> str | None:
-    """Why checked row k is a failed grid point (physics.stack.StackAnalysis.failure), None when it is not; an
-    intermediate that is not finite is reported as an overflow (as engine.check_file judges a condition)."""
+    """Why checked row k is a failed grid point (physics.stack.StackAnalysis.failure, in the words of
+    physics.failure), None when it is not."""
     failure = sa.failure(k)
-    if failure is not None and not failure.startswith("the equations cannot be solved"):
-        failure += "; the numbers overflow in the analysis"
-    return failure
+    return None if failure is None else str(failure)
 
 
 class _LazyView:
@@ -59,7 +57,7 @@ class _LazyView:
 
 class GridColumns:
     """``rows`` (n, k) grid points at the swept paths ``names`` of condition ``base``; ``problems`` point ->
-    why it is not a valid flight condition; ``checked`` the engine.CheckedChunk of the valid points (None when
+    why it is not a valid flight condition; ``checked`` the batch.CheckedChunk of the valid points (None when
     there is none), ``index`` the point of each checked row."""
 
     def __init__(
@@ -186,7 +184,7 @@ class GridColumns:
                 chars = table.exact[name]
                 has = keyed & found_at[:, code] & (chars["count"][take] > 0)
                 word = [
-                    codes.WORDS[w] if w != codes.NO_WORD and not lo else UNIDENTIFIED_WORD
+                    codes.WORDS[w] if w != codes.Word.NONE and not lo else UNIDENTIFIED_WORD
                     for w, lo in zip(word_at[:, code].tolist(), lost.tolist(), strict=True)
                 ]
                 out[name] = (keyed, has, chars, word)
@@ -210,13 +208,13 @@ class GridColumns:
     # -- one point as an object --------------------------------------------------------------------------------
 
     def _checked_again(self):
-        """The chunk checked again (engine.check_chunks, as envelope.run first checked it), kept until release()."""
+        """The chunk checked again (batch.check_chunks, as envelope.run first checked it), kept until release()."""
         if self._checked is None:
-            from stabcheck import engine
+            from stabcheck import batch
 
             assert self._again is not None  # a point with checks comes from a checked chunk
             stack, config, grading = self._again
-            (self._checked,) = engine.check_chunks(stack, config, grading, chunk=stack.n)
+            (self._checked,) = batch.check_chunks(stack, config, grading, chunk=stack.n)
         return self._checked
 
     def release(self) -> None:
@@ -248,7 +246,7 @@ class GridColumns:
 class _Naming:
     """One analysed motion of a checked chunk, by row: ``present``, mode ``found`` (n, codes) and identification
     ``word`` (n, codes) codes, ``unidentified``, and each of its modes' exact characteristics (count,
-    eigenvalues and the quantities of characteristics_row): what physics.readings._assignment_of and
+    eigenvalues and the quantities of characteristics_row): what physics.identification.readings._assignment_of and
     physics.stack.characteristics_of read of a row, as arrays."""
 
     names: tuple
@@ -295,6 +293,6 @@ def _record_modes(sa, tables: list[_Naming], i: int) -> dict:
         for name in table.names + tuple(n for n in EXTRA_MODE_NAMES if has[codes.MODE_NAMES.index(n)]):
             code = codes.MODE_NAMES.index(name)
             word = words[code]
-            identification = codes.WORDS[word] if word != codes.NO_WORD and not unidentified else UNIDENTIFIED_WORD
+            identification = codes.WORDS[word] if word != codes.Word.NONE and not unidentified else UNIDENTIFIED_WORD
             out[name] = PointMode(characteristics_of(sa, name, i) if has[code] else None, identification)
     return out

@@ -2,11 +2,11 @@
 
 The points are built as one stack from arrays (envelope.points.build_points: no mapping, loader run or
 FlightCondition per point; a point that is not valid keeps the loader's problem text). Grid points are
-checked with engine.check_chunks and kept as arrays (envelope.columns.GridColumns: a point's record, its
+checked with batch.check_chunks and kept as arrays (envelope.columns.GridColumns: a point's record, its
 modes and checks with their messages, is built when a report reads it); Monte Carlo samples and the
-worst-case search go through engine.evaluate_stack, arrays only: a pass count, an evaluated count and a
+worst-case search go through batch.evaluate_stack, arrays only: a pass count, an evaluated count and a
 margin per rule, no Python object per sample. A condition whose numbers come from AVL files is built
-point by point (``_check_batch`` over engine.check_conditions).
+point by point (``_check_batch`` over batch.check_conditions).
 
 Work is chunked: grid points CHUNK at a time; at each grid point the samples CHUNK at a time, keeping
 only counts (passes and evaluations per rule, all-pass, redraws) and the KEEP worst samples per rule,
@@ -20,7 +20,7 @@ import math
 
 import numpy as np
 
-from stabcheck import engine
+from stabcheck import batch
 from stabcheck.envelope.columns import GridColumns
 from stabcheck.envelope.grid import apply_point, grid_chunk, point_name
 from stabcheck.envelope.options import (  # noqa: F401 (the run's options, importable from here too)
@@ -55,15 +55,12 @@ SEARCH_POPULATION = 10  # members per parameter
 
 
 def _check_batch(conditions, config, grading) -> list:
-    """Analyse and check many conditions as stacks (engine.check_conditions): a ConditionResult each, or the
+    """Analyse and check many conditions as stacks (batch.check_conditions): a ConditionResult each, or the
     reason (str) it could not be evaluated (the equations cannot be solved, or a number overflows), as
     engine.check_file judges it."""
     out: list = []
-    for result in engine.check_conditions(conditions, config, grading):
-        failure = result.failure
-        if failure is not None and not failure.startswith("the equations cannot be solved"):
-            failure += "; the numbers overflow in the analysis"
-        out.append(result if failure is None else failure)
+    for result in batch.check_conditions(conditions, config, grading):
+        out.append(result if result.failure is None else str(result.failure))
     return out
 
 
@@ -143,7 +140,7 @@ def _point(base: str, names, row, result, min_probability: float) -> PointResult
 
 def _grid_columns(condition, names, rows, filename, config, grading, options: EnvelopeOptions) -> GridColumns | None:
     """The grid points ``rows`` (at the paths ``names``) as envelope.columns.GridColumns: built as one stack
-    (envelope.points) and checked by engine.check_chunks in one chunk; None when the condition cannot be built
+    (envelope.points) and checked by batch.check_chunks in one chunk; None when the condition cannot be built
     from arrays."""
     built = build_points(condition, names, rows, filename)
     if built is None:
@@ -151,7 +148,7 @@ def _grid_columns(condition, names, rows, filename, config, grading, options: En
     index = np.flatnonzero(built.valid)
     checked = None
     if len(index):
-        (checked,) = engine.check_chunks(built.stack, config, grading, chunk=len(index))
+        (checked,) = batch.check_chunks(built.stack, config, grading, chunk=len(index))
     if options.progress is not None:
         options.progress.advance(len(rows))
     return GridColumns(condition.name, names, rows, built.problems, checked, index, options.min_probability)
@@ -159,7 +156,7 @@ def _grid_columns(condition, names, rows, filename, config, grading, options: En
 
 def _stack_arrays(condition, names, rows, filename, config, grading, rules, progress):
     """(bad (R,), passed (R, len(rules)) int8, margin (R, len(rules)), all_pass (R,)) of the rows, through
-    envelope.points and engine.evaluate_stack (arrays only); None when the condition cannot be built from
+    envelope.points and batch.evaluate_stack (arrays only); None when the condition cannot be built from
     arrays. ``bad``: the row is not a valid condition or its analysis failed; ``all_pass``: no rule failed."""
     built = build_points(condition, names, rows, filename)
     if built is None:
@@ -171,7 +168,7 @@ def _stack_arrays(condition, names, rows, filename, config, grading, rules, prog
     all_pass = np.zeros(r, bool)
     index = np.flatnonzero(built.valid)
     if len(index):
-        result = engine.evaluate_stack(built.stack, config, grading)
+        result = batch.evaluate_stack(built.stack, config, grading)
         bad[index] |= result.failed
         for rule, j in rules.items():
             passed[index, j] = result.checks[rule]["passed"]

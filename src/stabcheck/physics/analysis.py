@@ -15,8 +15,8 @@ import numpy as np
 from stabcheck.model import FlightCondition, InputWarning
 from stabcheck.physics import asymptotic, shapes, stack
 from stabcheck.physics.characteristics import Characteristics, characteristics_row
+from stabcheck.physics.identification import Assignment
 from stabcheck.physics.motion_stack import MotionStack
-from stabcheck.physics.readings import Assignment
 from stabcheck.records import field, record
 from stabcheck.vocabulary import EXTRA_MODE_NAMES, LATERAL, LONGITUDINAL, MODES_OF, ROLL_SPIRAL
 

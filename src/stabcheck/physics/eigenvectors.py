@@ -23,7 +23,7 @@ vector (A is real), which is not computed again where every row of the stack has
 
 Scale as LAPACK's (dgeev): unit Euclidean norm, the component of greatest modulus real (here also
 positive; LAPACK leaves its sign). Every consumer in stabcheck is invariant under a complex scale of
-a vector: the content fractions (physics.content: ratios of magnitudes), the mode shapes
+a vector: the content fractions (physics.identification.content: ratios of magnitudes), the mode shapes
 (physics.shapes: components divided by the largest), phi/beta (a ratio of two components) and the
 rotation to stability axes (motion_stack._rotate: linear in the vector).
 

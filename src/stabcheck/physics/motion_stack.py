@@ -5,7 +5,7 @@
     matrices (equations.py) -> M^-1 K -> roots and eigenvectors (eigenvectors.eig_stack; a row
     that fails gets a benign stand-in and its error) -> stability axes (axes.py) -> non-dimensional parameters
     (nondimensional.py) -> the notes' asymptotic roots (asymptotic.py) -> the scored naming
-    (identify.identify_stack) -> characteristics per mode (characteristics.characteristics_modes)
+    (identification.identify_stack) -> characteristics per mode (characteristics.characteristics_modes)
 
 and scatters the results back into arrays of all N rows (NaN, -1 or False where the motion is
 absent). As physics.stack, written so that a stack of one gives the same numbers, to the last bit,
@@ -18,10 +18,11 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from stabcheck.physics import asymptotic, axes, equations, identify, mode_codes, nondimensional
+from stabcheck.physics import asymptotic, axes, equations, identification, nondimensional
 from stabcheck.physics import rows as by_columns
 from stabcheck.physics.characteristics import characteristics_modes
 from stabcheck.physics.eigenvectors import eig_stack
+from stabcheck.physics.failure import NO_CONVERGENCE, SINGULAR, Failure
 from stabcheck.records import field_names, record
 from stabcheck.vocabulary import DUTCH_ROLL, MOTIONS, PHUGOID, ROLL_SPIRAL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
 
@@ -33,14 +34,15 @@ if TYPE_CHECKING:
 class MotionStack:
     """One motion of a StackAnalysis: roots (N, 4) [1/s], eigenvectors (N, 4, 4) (columns; ``vectors`` in the
     file's axes, ``stability_vectors`` with u, w or p, r rotated to stability axes; None when not kept), the
-    naming (identify.StackAssignment), asymptotic roots per mode [1/s] and characteristics arrays per mode code."""
+    naming (identification.StackAssignment), asymptotic roots per mode [1/s] and characteristics arrays per mode
+    code."""
 
     motion: str
     present: np.ndarray
     roots: np.ndarray
     vectors: np.ndarray | None
     stability_vectors: np.ndarray | None
-    assignment: identify.StackAssignment
+    assignment: identification.StackAssignment
     exact: dict
     asymptotic: dict
     phi_over_beta: np.ndarray | None = None
@@ -50,7 +52,7 @@ class MotionStack:
 def _solve_rows(mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, errors: dict):
     """State matrices M^-1 K of the rows, eigenvalues and eigenvectors (physics.eigenvectors.eig_stack: LAPACK's
     roots, the vectors from them, LAPACK's vectors where those are not accurate); a row that fails gets a benign
-    stand-in and its LinAlgError text in ``errors`` (row index -> text), so it affects no other row."""
+    stand-in and its physics.failure.Failure in ``errors`` (row index -> Failure), so it affects no other row."""
     n = mass.shape[0]
     bad = np.zeros(n, bool)
     try:
@@ -62,13 +64,13 @@ def _solve_rows(mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, error
                 state[k] = equations.state_matrix(mass[k], stiffness[k])
             except np.linalg.LinAlgError as exc:
                 bad[k] = True
-                errors.setdefault(int(rows[k]), str(exc))
+                errors.setdefault(int(rows[k]), Failure(SINGULAR, str(exc)))
     finite = np.isfinite(state).all(axis=(1, 2))
     for j in np.flatnonzero(~finite & ~bad):
         try:
             np.linalg.eig(state[j])
         except np.linalg.LinAlgError as exc:
-            errors.setdefault(int(rows[j]), str(exc))
+            errors.setdefault(int(rows[j]), Failure(NO_CONVERGENCE, str(exc)))
         bad[j] = True
     state[bad] = np.diag([-1.0, -2.0, -3.0, -4.0])
     try:
@@ -81,7 +83,7 @@ def _solve_rows(mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, error
                 one = eig_stack(state[k : k + 1])
                 values[k], vectors[k] = one[0][0], one[1][0]
             except np.linalg.LinAlgError as exc:
-                errors.setdefault(int(rows[k]), str(exc))
+                errors.setdefault(int(rows[k]), Failure(NO_CONVERGENCE, str(exc)))
                 bad[k] = True
                 values[k], vectors[k] = np.nan, np.nan
     values = np.asarray(values, complex)
@@ -126,7 +128,7 @@ def _phi_over_beta(motion: MotionStack, V: np.ndarray) -> np.ndarray:
     """|phi/beta|_d [rad/rad] of the Dutch roll from the eigenvector of its governing root (beta = v/V);
     NaN when the Dutch roll is not found or the ratio is not finite (shapes.phi_over_beta on arrays)."""
     mode = motion.assignment.mode
-    member = mode == mode_codes.DUTCH_ROLL
+    member = mode == identification.Mode.DUTCH_ROLL
     roots = motion.roots
     # governing index: max over the members of (Im > 0, Re), the first on a tie
     key_im = np.where(member, (roots.imag > 0).astype(float), -np.inf)
@@ -213,15 +215,15 @@ def analyse_motion(
     for k, v in p.items():
         nd[k] = _scatter(np.asarray(v, float), rows, n, every)
     scaled = svectors * scales[:, :, None]
-    assignment = identify.identify_stack(motion, values, scaled, targets)
+    assignment = identification.identify_stack(motion, values, scaled, targets)
     scale = by_columns.greatest(np.abs(values))  # near-neutral is judged relative to the motion (characteristics.py)
     exact = characteristics_modes(
-        values, assignment.mode, (*mode_codes.BASE[motion], mode_codes.COUPLED_CODE[motion]), scale
+        values, assignment.mode, (*identification.BASE[motion], identification.COUPLED_CODE[motion]), scale
     )
     approx = {}
     for name, (roots_nd, omega, zeta) in formulas.items():
         approx[name] = asymptotic.asymptotic_arrays(
-            roots_nd, ts, exact[mode_codes.MODE_CODE[name]], omega, zeta, asymptotic.REASONS[name]
+            roots_nd, ts, exact[identification.MODE_CODE[name]], omega, zeta, asymptotic.REASONS[name]
         )
     result = MotionStack(
         motion,
@@ -278,7 +280,7 @@ def _scatter_motion(m: MotionStack, rows: np.ndarray, n: int) -> MotionStack:
         _scatter_tree(m.roots, rows, n),
         _scatter_tree(m.vectors, rows, n),
         _scatter_tree(m.stability_vectors, rows, n),
-        identify.StackAssignment(a.motion, **fields),
+        identification.StackAssignment(a.motion, **fields),
         _scatter_tree(m.exact, rows, n),
         _scatter_tree(m.asymptotic, rows, n),
         _scatter_tree(m.phi_over_beta, rows, n),

@@ -15,7 +15,7 @@ import numpy as np
 
 from stabcheck.physics import rows as by_columns
 from stabcheck.physics.characteristics import characteristics_stack
-from stabcheck.physics.mode_codes import BASE, MODE_CODE, MODE_NAMES
+from stabcheck.physics.identification import BASE, MODE_CODE, MODE_NAMES
 from stabcheck.records import record
 from stabcheck.vocabulary import ALL_MODE_NAMES, DUTCH_ROLL, MOTION_OF, MOTIONS
 

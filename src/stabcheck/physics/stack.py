@@ -33,7 +33,8 @@ import numpy as np
 from stabcheck.physics import nondimensional
 from stabcheck.physics import rows as by_columns
 from stabcheck.physics.characteristics import characteristics_row
-from stabcheck.physics.mode_codes import MODE_CODE
+from stabcheck.physics.failure import NOT_FINITE, Failure
+from stabcheck.physics.identification import MODE_CODE
 from stabcheck.physics.motion_stack import analyse_motion
 from stabcheck.physics.rule_inputs import RuleInputs
 from stabcheck.records import field, record
@@ -189,12 +190,13 @@ class StackAnalysis:
     def n(self) -> int:
         return self.stack.n
 
-    def failure(self, i: int) -> str | None:
-        """Why row i cannot be reported: the equations cannot be solved, or an intermediate is not finite."""
+    def failure(self, i: int) -> Failure | None:
+        """Why row i cannot be reported (physics.failure): the equations cannot be solved, or an intermediate is
+        not finite; None for a row that was analysed."""
         if i in self.errors:
-            return f"the equations cannot be solved ({self.errors[i]})"
+            return self.errors[i]
         if i in self.non_finite:
-            return f"{self.non_finite[i]} is not a finite number"
+            return Failure(NOT_FINITE, self.non_finite[i])
         return None
 
     def view(self, i: int):

@@ -22,7 +22,7 @@ from stabcheck.plots.figures import (
     save,
     svg_text,
 )
-from stabcheck.plots.html_figures import NO_FIGURES, drawn_limits, html_report
+from stabcheck.plots.html_figures import NO_FIGURES, drawn_limits, html_figures, html_report
 from stabcheck.plots.map_command import COEFFICIENT_DERIVATIVES, axis_label, lateral_map_data, map_axes, map_files
 from stabcheck.plots.plot_command import figure_for, plot_files
 
@@ -39,6 +39,7 @@ __all__ = [
     "drawn_limits",
     "figure_for",
     "figure_title",
+    "html_figures",
     "html_report",
     "lateral_map_data",
     "map_axes",

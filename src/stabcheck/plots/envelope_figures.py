@@ -8,7 +8,7 @@
   so the cloud is a *bounded re-draw*: the first ``ceil(limit / P)`` samples (default limit CLOUD_SAMPLES)
   of the run's own seeded stream (envelope.sampling.draw_chunk: the sampling scheme makes the first n
   samples of any chunking the same numbers) at each of the P grid points, built with the loader's
-  ``point_condition`` as the run builds them and analysed with engine.check_conditions. The cloud shows
+  ``point_condition`` as the run builds them and analysed with batch.check_conditions. The cloud shows
   where those samples' exact roots lie, per mode; it is a picture of the spread, not the run's P(pass),
   which counts every sample. Samples that are not a valid condition, or whose equations cannot be solved,
   have no roots and are counted in ``skipped``.
@@ -127,7 +127,7 @@ def cloud_roots(filename: str, condition, config=None, grading=None, limit: int 
     ``condition``: a model.FlightCondition with ``envelope.envelope.uncertainty``; ``limit``: samples over
     all grid points (at least one per point, at most the run's ``samples`` per point).
     """
-    from stabcheck import engine
+    from stabcheck import batch
     from stabcheck.envelope.grid import apply_point, grid_chunk
     from stabcheck.envelope.paths import Context, nominal_values
     from stabcheck.envelope.sampling import draw_chunk
@@ -152,7 +152,7 @@ def cloud_roots(filename: str, condition, config=None, grading=None, limit: int 
             except InputError:
                 skipped += 1
     per_row = []
-    for result in engine.check_conditions(built, config, grading):
+    for result in batch.check_conditions(built, config, grading):
         if result.failure is not None:
             skipped += 1
             continue

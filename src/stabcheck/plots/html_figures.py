@@ -25,22 +25,29 @@ NO_FIGURES = (
 
 
 def html_report(results, profile: str = "notes", options: dict | None = None) -> str:
-    """The HTML report of checked files (stabcheck.report.html.render_html), with each condition's pole map.
+    """The HTML report of checked files (stabcheck.report.html.render_html), with each condition's pole map
+    (html_figures); without matplotlib the page is written without figures and says so (``NO_FIGURES``)."""
+    from stabcheck.report import RenderOptions, render
 
-    Without matplotlib the page is written without figures and says so (``NO_FIGURES``); ``options``:
-    config (its rules' limits, else the shipped notes limits, each overridden by the limit the
+    figures, notice = html_figures(results, options)
+    return render("html", results, RenderOptions(profile, figures=figures, notice=notice))
+
+
+def html_figures(results, options: dict | None = None) -> tuple[dict[str, str], str | None]:
+    """The HTML report's figures (report.html.figure_key -> inline SVG) and the page's notice: each condition's
+    pole map and, for a swept or uncertain condition, its loci or cloud; ``({}, NO_FIGURES)`` without matplotlib.
+
+    ``options``: config (its rules' limits, else the shipped notes limits, each overridden by the limit the
     condition's checks used), dpi.
     """
-    from stabcheck.report.html import figure_key, render_html
-    from stabcheck.report.json_report import json_report
+    from stabcheck.report.html import figure_key
 
     options = dict(options or {})
-    report_json = json_report(results, profile)
-    figures = {}
+    figures: dict[str, str] = {}
     try:
         require_matplotlib()
     except PlotError:
-        return render_html(report_json, {}, notice=NO_FIGURES)
+        return {}, NO_FIGURES
     from stabcheck.plots import poles
     from stabcheck.report.json_report import condition_dict
 
@@ -55,7 +62,7 @@ def html_report(results, profile: str = "notes", options: dict | None = None) ->
             figures[figure_key(r.path, c.analysis.condition.name)] = svg_text(fig)
             if c.envelope is not None:
                 figures.update(envelope_figure(r, c, drawn_limits(c, limits), options))
-    return render_html(report_json, figures)
+    return figures, None
 
 
 HTML_CLOUD_SAMPLES = 1000  # the HTML's clouds re-draw fewer samples than ``stabcheck plot`` (and rasterise them)

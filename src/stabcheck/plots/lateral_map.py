@@ -3,7 +3,7 @@
 On a grid over two parameters (by default Nv [force/velocity] and Lv [moment/velocity],
 or the coefficients Cnb and Clb [1/rad]) the exact Dutch-roll real part and the exact
 spiral root are evaluated through the stacked engine (``stack_evaluator``: the grid as one
-ConditionStack, engine.evaluate_stack, the modes as the engine names them), and the
+ConditionStack, batch.evaluate_stack, the modes as the engine names them), and the
 boundaries contoured (contourpy, matplotlib's contour generator):
 
 - Dutch roll neutral: Re lambda_dr = 0 (above it, at large -Lv, the Dutch roll diverges);
@@ -172,8 +172,8 @@ def stack_evaluator(
     condition, x_key: str = "Nv", y_key: str = "Lv", coefficients: bool = False, density_ratio: float = 1.0, config=None
 ):
     """``evaluate(x_grid, y_grid) -> (dutch_sigma, spiral_lambda)`` [1/s] for ``lateral_grid``, through the
-    stacked engine: the grid as one ConditionStack (``lateral_stack``), engine.evaluate_stack, and the real
-    parts of the modes as the engine names them (physics.identify: the same naming as every check).
+    stacked engine: the grid as one ConditionStack (``lateral_stack``), batch.evaluate_stack, and the real
+    parts of the modes as the engine names them (physics.identification.identify: the same naming as every check).
 
     ``dutch_sigma``: StackResult.modes["dutch_roll"]["sigma"], the Dutch roll's largest real part; NaN where
     no Dutch roll is identified (those cells draw no boundary). ``spiral_lambda``: the spiral's root
@@ -183,7 +183,7 @@ def stack_evaluator(
     doubles in T2_min; NaN where neither is identified. ``config``: the rules run with the naming (the
     real parts do not depend on it; default the shipped ``notes``).
     """
-    from stabcheck import engine
+    from stabcheck import batch
     from stabcheck.vocabulary import DUTCH_ROLL, SPIRAL
 
     def evaluate(x_grid, y_grid):
@@ -191,7 +191,7 @@ def stack_evaluator(
         stack = lateral_stack(
             condition, x_key, y_key, x_grid, np.broadcast_to(y_grid, shape), coefficients, density_ratio
         )
-        modes = engine.evaluate_stack(stack, config).modes
+        modes = batch.evaluate_stack(stack, config).modes
         dutch = np.where(modes[DUTCH_ROLL]["found"], modes[DUTCH_ROLL]["sigma"], np.nan)
         spiral = np.where(
             modes[SPIRAL]["found"],

@@ -32,6 +32,8 @@ class RenderOptions:
     """How a report is written: the profile named in it, the table's optional parts, and where the table goes.
 
     ``console``: a rich Console to print the table to (a terminal); None renders to text of ``width`` columns.
+    ``figures``: the HTML report's inline SVG figures (report.html.figure_key -> SVG text), drawn by the caller
+    (plots.html_figures.html_figures), and ``notice``: the sentence the page shows when they are not drawn.
     """
 
     profile: str = "notes"
@@ -40,6 +42,8 @@ class RenderOptions:
     width: int | None = 80
     console: Any = None
     excluded: int = 0
+    figures: Any = None
+    notice: str | None = None
 
 
 def render(format_name: str, results, options: RenderOptions | None = None) -> str:

@@ -1,19 +1,18 @@
-"""``--format html``: one self-contained HTML page, the CI artifact a reviewer opens (SPEC section 7).
+"""``--format html``: one self-contained HTML page, the CI artifact a reviewer opens (docs/output.md §7).
 
-The page itself is built by stabcheck.report.html.render_html from the JSON report; the pole maps
-are drawn by stabcheck.plots.commands.html_report as inline SVG when matplotlib is installed, and the
-page says so when it is not. The check's exit code is not this module's concern: the command keeps it.
+The page itself is built by stabcheck.report.html.render_html from the JSON report; the pole maps are drawn
+by the caller (the command: plots.html_figures.html_figures, as inline SVG when matplotlib is installed) and
+handed in with the options, so reports never import the pictures. The check's exit code is not this module's
+concern: the command keeps it.
 """
 
 from __future__ import annotations
 
 
 def render_report(results, options) -> str:
-    """The HTML report of ``results`` (engine.FileResult) under ``options.profile`` (report.RenderOptions).
+    """The HTML report of ``results`` (engine.FileResult) under ``options.profile`` (report.RenderOptions), with
+    ``options.figures`` inlined (none given: the page without figures, saying ``options.notice`` if set)."""
+    from stabcheck.report.html import render_html
+    from stabcheck.report.json_report import json_report
 
-    Each condition's pole map draws the limits its own checks were judged against
-    (plots.commands.drawn_limits), so no configuration is needed here.
-    """
-    from stabcheck.plots.commands import html_report
-
-    return html_report(results, options.profile)
+    return render_html(json_report(results, options.profile), options.figures or {}, notice=options.notice)

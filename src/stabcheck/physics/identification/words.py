@@ -12,22 +12,7 @@ import numpy as np
 
 from stabcheck.physics import rows as by_columns
 from stabcheck.physics.characteristics import REAL_TOLERANCE
-from stabcheck.physics.mode_codes import (
-    BASE,
-    COUPLED_CODE,
-    DIVERGENT,
-    DUTCH_ROLL,
-    NEAR_REPEATED_WORD,
-    NO_WORD,
-    NORMAL,
-    OVERDAMPED,
-    PHUGOID,
-    ROLL_SPIRAL_WORD,
-    ROLL_SUBSIDENCE,
-    SPIRAL,
-    SPLIT,
-    THIRD_WORD,
-)
+from stabcheck.physics.identification.mode_codes import BASE, COUPLED_CODE, Mode, Word
 from stabcheck.vocabulary import LATERAL, LONGITUDINAL
 
 # Relative closeness of two roots (or of a mode's frequency between readings) treated as the same.
@@ -35,9 +20,9 @@ NEAR_REPEATED = 0.05
 
 
 def words_stack(roots: np.ndarray, mode: np.ndarray, motion: str, modulus: np.ndarray | None = None) -> np.ndarray:
-    """(N, 7) identification word code per mode code (NO_WORD when absent); ``modulus`` (N, 4) |lambda| if known."""
+    """(N, 7) identification word code per mode code (Word.NONE when absent); ``modulus`` (N, 4) |lambda| if known."""
     n = roots.shape[0]
-    word = np.full((n, 7), NO_WORD)
+    word = np.full((n, 7), Word.NONE)
     modulus = np.abs(roots) if modulus is None else modulus
     real = np.abs(roots.imag) <= REAL_TOLERANCE * modulus
     coupled = COUPLED_CODE[motion]
@@ -56,20 +41,24 @@ def words_stack(roots: np.ndarray, mode: np.ndarray, motion: str, modulus: np.nd
         all_real = by_columns.all4(~member | real)
         divergent = by_columns.any4(member & positive)
         if code == coupled:
-            w = np.full(n, THIRD_WORD if motion == LONGITUDINAL else ROLL_SPIRAL_WORD)
+            w = np.full(n, Word.THIRD_OSCILLATORY if motion == LONGITUDINAL else Word.ROLL_SPIRAL)
         elif motion == LONGITUDINAL:
-            w = np.where(has_coupled, THIRD_WORD, np.where(~all_real, NORMAL, SPLIT if code == PHUGOID else OVERDAMPED))
-        elif code == DUTCH_ROLL:
-            w = np.where(all_real, np.where(divergent, DIVERGENT, OVERDAMPED), NORMAL)
+            w = np.where(
+                has_coupled,
+                Word.THIRD_OSCILLATORY,
+                np.where(~all_real, Word.NORMAL, Word.SPLIT if code == Mode.PHUGOID else Word.OVERDAMPED),
+            )
+        elif code == Mode.DUTCH_ROLL:
+            w = np.where(all_real, np.where(divergent, Word.DIVERGENT, Word.OVERDAMPED), Word.NORMAL)
         else:
-            w = np.full(n, NORMAL)
+            w = np.full(n, Word.NORMAL)
         near = np.zeros(n, bool)  # only rows with exactly two members are judged: their one pair
         for (i, j), pair_close in close.items():
             near |= member[:, i] & member[:, j] & pair_close
         near &= by_columns.count(member) == 2
-        w = np.where(near, NEAR_REPEATED_WORD, w)
-        word[:, code] = np.where(present, w, NO_WORD)
+        w = np.where(near, Word.NEAR_REPEATED, w)
+        word[:, code] = np.where(present, w, Word.NONE)
     if motion == LATERAL:
-        for code in (ROLL_SUBSIDENCE, SPIRAL):
-            word[:, code] = np.where(has_coupled, ROLL_SPIRAL_WORD, word[:, code])
+        for code in (Mode.ROLL_SUBSIDENCE, Mode.SPIRAL):
+            word[:, code] = np.where(has_coupled, Word.ROLL_SPIRAL, word[:, code])
     return word

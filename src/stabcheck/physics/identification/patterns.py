@@ -4,7 +4,7 @@ A reading sends root i to slot PERMUTATIONS[r, i] (24 readings); the slots are m
 conjugate pair on two slots of one mode is that mode, on a phugoid and a short-period slot the third
 oscillatory mode, on the roll and the spiral slot the roll-spiral oscillation; any other split of a pair
 is impossible. Which readings are possible, and the mode of each root under each, depend only on which
-roots are paired (the pairing pattern), so physics.identify builds these tables once per pattern.
+roots are paired (the pairing pattern), so physics.identification.identify builds these tables once per pattern.
 """
 
 from __future__ import annotations
@@ -13,25 +13,16 @@ import itertools
 
 import numpy as np
 
-from stabcheck.physics.content import BITS, CONTENT_ORDER
-from stabcheck.physics.mode_codes import (
-    COUPLED_CODE,
-    PHUGOID,
-    ROLL_SPIRAL,
-    ROLL_SUBSIDENCE,
-    SHORT_PERIOD,
-    SLOTS,
-    SPIRAL,
-    THIRD_OSCILLATORY,
-)
+from stabcheck.physics.identification.content import BITS, CONTENT_ORDER
+from stabcheck.physics.identification.mode_codes import COUPLED_CODE, SLOTS, Mode
 
 PERMUTATIONS = np.array(list(itertools.permutations(range(4))))  # (24, 4): root i -> slot
 _INVALID = -2
 _COMBINE = np.full((7, 7), _INVALID)
 for _c in range(7):
     _COMBINE[_c, _c] = _c
-_COMBINE[PHUGOID, SHORT_PERIOD] = _COMBINE[SHORT_PERIOD, PHUGOID] = THIRD_OSCILLATORY
-_COMBINE[ROLL_SUBSIDENCE, SPIRAL] = _COMBINE[SPIRAL, ROLL_SUBSIDENCE] = ROLL_SPIRAL
+_COMBINE[Mode.PHUGOID, Mode.SHORT_PERIOD] = _COMBINE[Mode.SHORT_PERIOD, Mode.PHUGOID] = Mode.THIRD_OSCILLATORY
+_COMBINE[Mode.ROLL_SUBSIDENCE, Mode.SPIRAL] = _COMBINE[Mode.SPIRAL, Mode.ROLL_SUBSIDENCE] = Mode.ROLL_SPIRAL
 
 
 def in_modes(codes: np.ndarray, modes) -> np.ndarray:

@@ -1,6 +1,6 @@
 """The naming of one condition in words: the Assignment view of a stack row, readings described, notes.
 
-``StackAssignment.assignment(i)`` (physics.identify) builds the Assignment of row i here: root indices
+``StackAssignment.assignment(i)`` (physics.identification.identify) builds the Assignment of row i here: root indices
 per mode, each mode's identification word, the sentence that explains it, and, when two readings fit
 about equally and judge a mode differently, both readings in words. ``identify_longitudinal`` and
 ``identify_lateral`` name the roots of one condition (a stack of one for identify_stack), the interface
@@ -12,20 +12,9 @@ from __future__ import annotations
 import numpy as np
 
 from stabcheck.physics.characteristics import REAL_TOLERANCE
-from stabcheck.physics.identify import MARGIN, StackAssignment, identify_stack
-from stabcheck.physics.mode_codes import (
-    BASE,
-    COUPLED_CODE,
-    DIVERGENT,
-    MODE_NAMES,
-    NEAR_REPEATED_WORD,
-    NO_WORD,
-    OVERDAMPED,
-    ROLL_SPIRAL_WORD,
-    SPLIT,
-    WORDS,
-)
-from stabcheck.physics.pairs import split_roots
+from stabcheck.physics.identification.identify import MARGIN, StackAssignment, identify_stack
+from stabcheck.physics.identification.mode_codes import BASE, COUPLED_CODE, MODE_NAMES, WORDS, Word
+from stabcheck.physics.identification.pairs import split_roots
 from stabcheck.records import field, record
 from stabcheck.vocabulary import (
     DUTCH_ROLL,
@@ -90,7 +79,7 @@ def _assignment_of(stack: StackAssignment, i: int) -> Assignment:
         return Assignment(unidentified=tuple(range(4)), note=f"{stack.motion} roots fit no mode pattern: {why}")
     codes = stack.mode[i]
     modes = _groups(codes, stack.motion)
-    words = {MODE_NAMES[c]: WORDS[w] for c, w in enumerate(stack.word[i]) if w != NO_WORD}
+    words = {MODE_NAMES[c]: WORDS[w] for c, w in enumerate(stack.word[i]) if w != Word.NONE}
     notes = _word_notes(roots, modes, words, stack.motion)
     ambiguous: dict = {}
     if stack.rival[i] >= 0:
@@ -114,13 +103,13 @@ def _word_notes(roots, modes: dict, words: dict, motion: str) -> dict:
     for name, word in words.items():
         indices = modes.get(name, ())
         divergent = any(roots[k].real > 0 for k in indices)
-        if word == WORDS[NEAR_REPEATED_WORD]:
+        if word == WORDS[Word.NEAR_REPEATED]:
             notes[name] = f"{_label(name)} roots nearly coincide (critically damped)"
-        elif word == WORDS[SPLIT]:
+        elif word == WORDS[Word.SPLIT]:
             notes[name] = "phugoid split into two real roots: " + ("speed divergence" if divergent else "overdamped")
-        elif word == WORDS[OVERDAMPED] and name == SHORT_PERIOD:
+        elif word == WORDS[Word.OVERDAMPED] and name == SHORT_PERIOD:
             notes[name] = "short period overdamped: two real roots" + (" (divergent)" if divergent else "")
-        elif name == DUTCH_ROLL and word in (WORDS[OVERDAMPED], WORDS[DIVERGENT]):
+        elif name == DUTCH_ROLL and word in (WORDS[Word.OVERDAMPED], WORDS[Word.DIVERGENT]):
             notes[name] = "Dutch roll split into two real roots: " + (
                 "directional divergence" if divergent else "overdamped"
             )
@@ -128,7 +117,7 @@ def _word_notes(roots, modes: dict, words: dict, motion: str) -> dict:
             notes[name] = "one short-period and one phugoid root have joined into an oscillatory pair"
         elif name == ROLL_SPIRAL:
             notes[name] = "roll subsidence and spiral have joined into an oscillatory pair"
-        elif word == WORDS[ROLL_SPIRAL_WORD]:
+        elif word == WORDS[Word.ROLL_SPIRAL]:
             other = LABEL[SPIRAL if name == ROLL_SUBSIDENCE else ROLL_SUBSIDENCE]
             notes[name] = f"coupled with the {other} into the roll-spiral oscillation (mode {ROLL_SPIRAL})"
     return notes

@@ -9,7 +9,7 @@ no yaw floor: in it r = g phi / V and p = lambda phi, so its yaw fraction is
 (g/V) / (g/V + |lambda_s|), small for a fast stable spiral; only the order
 against the roll root is scored.
 
-physics.identify scores with these: c_i (how far a root's content lies outside its mode's window,
+physics.identification.identify scores with these: c_i (how far a root's content lies outside its mode's window,
 ``CONTENT_WINDOWS``) and o_k (how far two modes' contents are in the wrong order, ``CONTENT_ORDER``,
 from the least and greatest content over each subset of the roots). SPEC section 1.6.
 """
@@ -18,24 +18,24 @@ from __future__ import annotations
 
 import numpy as np
 
-from stabcheck.physics.mode_codes import DUTCH_ROLL, PHUGOID, ROLL_SPIRAL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
+from stabcheck.physics.identification.mode_codes import Mode
 from stabcheck.vocabulary import LATERAL, LONGITUDINAL
 
 # Content windows: (fraction, lowest, highest) a mode's roots may have without cost (the old veto limits).
 CONTENT_WINDOWS = {
-    PHUGOID: (("speed", 0.25, 1.0),),
-    SHORT_PERIOD: (("speed", 0.0, 0.75),),
-    DUTCH_ROLL: (("sideslip", 0.04, 1.0),),
-    ROLL_SUBSIDENCE: (("sideslip", 0.0, 0.5), ("yaw", 0.0, 0.8)),
-    SPIRAL: (("sideslip", 0.0, 0.5),),
-    ROLL_SPIRAL: (("sideslip", 0.0, 0.5),),
+    Mode.PHUGOID: (("speed", 0.25, 1.0),),
+    Mode.SHORT_PERIOD: (("speed", 0.0, 0.75),),
+    Mode.DUTCH_ROLL: (("sideslip", 0.04, 1.0),),
+    Mode.ROLL_SUBSIDENCE: (("sideslip", 0.0, 0.5), ("yaw", 0.0, 0.8)),
+    Mode.SPIRAL: (("sideslip", 0.0, 0.5),),
+    Mode.ROLL_SPIRAL: (("sideslip", 0.0, 0.5),),
 }
 # Content order between modes: (fraction, modes that must have more, modes that must have less).
 CONTENT_ORDER = {
-    LONGITUDINAL: (("speed", (PHUGOID,), (SHORT_PERIOD,)),),
+    LONGITUDINAL: (("speed", (Mode.PHUGOID,), (Mode.SHORT_PERIOD,)),),
     LATERAL: (
-        ("sideslip", (DUTCH_ROLL,), (ROLL_SUBSIDENCE, SPIRAL, ROLL_SPIRAL)),
-        ("yaw", (SPIRAL,), (ROLL_SUBSIDENCE,)),
+        ("sideslip", (Mode.DUTCH_ROLL,), (Mode.ROLL_SUBSIDENCE, Mode.SPIRAL, Mode.ROLL_SPIRAL)),
+        ("yaw", (Mode.SPIRAL,), (Mode.ROLL_SUBSIDENCE,)),
     ),
 }
 
@@ -67,7 +67,7 @@ def content_fractions(vector, motion: str) -> dict:
 def penalties(fractions: dict | None, n: int) -> np.ndarray:
     """(4 roots, 7 modes, N): how far each root's content lies outside each mode's window, in [0, 1] per fraction.
 
-    Root-major (each (root, mode) a contiguous row of N), as physics.identify gathers them."""
+    Root-major (each (root, mode) a contiguous row of N), as physics.identification.identify gathers them."""
     out = np.zeros((4, 7, n))
     if fractions is None:
         return out

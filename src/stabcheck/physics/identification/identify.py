@@ -31,10 +31,9 @@ N conditions at once (arrays, no loop over conditions):
    of a mode beyond ``NEAR_REPEATED``) make the modes whose verdicts differ
    ambiguous; the note names both readings and both verdicts.
 
-Eigenvector content (physics.content), conjugate pairs (physics.pairs), the 24 readings and their
-per-pattern tables (physics.patterns), the mode and word codes (physics.mode_codes) and the words
-(physics.words) are their own modules; the Assignment of one condition, with its messages, is
-physics.readings'.
+Eigenvector content (content.py), conjugate pairs (pairs.py), the 24 readings and their per-pattern tables
+(patterns.py), the mode and word codes (mode_codes.py) and the words (words.py) are their own modules of
+physics.identification; the Assignment of one condition, with its messages, is readings.py's.
 """
 
 from __future__ import annotations
@@ -43,24 +42,25 @@ import numpy as np
 
 from stabcheck.physics import rows as by_columns
 from stabcheck.physics.characteristics import REAL_TOLERANCE
-from stabcheck.physics.content import CONTENT_ORDER, content_stack, penalties, subset_extremes
-from stabcheck.physics.mode_codes import BASE, COUPLED_CODE, COVERS, MODE_NAMES, NO_WORD, UNIDENTIFIED, WORDS
-from stabcheck.physics.pairs import partners
-from stabcheck.physics.patterns import DISTANCE_INDEX, in_modes, pattern_tables
-from stabcheck.physics.words import NEAR_REPEATED, words_stack
+from stabcheck.physics.identification.content import CONTENT_ORDER, content_stack, penalties, subset_extremes
+from stabcheck.physics.identification.mode_codes import BASE, COUPLED_CODE, COVERS, MODE_NAMES, WORDS, Mode, Word
+from stabcheck.physics.identification.pairs import partners
+from stabcheck.physics.identification.patterns import DISTANCE_INDEX, in_modes, pattern_tables
+from stabcheck.physics.identification.words import NEAR_REPEATED, words_stack
 from stabcheck.records import record
 from stabcheck.vocabulary import LATERAL, LATERAL_MODES, LONGITUDINAL, LONGITUDINAL_MODES
 
-# Names other modules read from here (the codes and words are physics.mode_codes').
+# Names other modules read from here (the codes and words are mode_codes').
 __all__ = [
     "BASE",
     "COUPLED_CODE",
     "LATERAL_MODES",
     "LONGITUDINAL_MODES",
     "MODE_NAMES",
-    "NO_WORD",
     "WORDS",
+    "Mode",
     "StackAssignment",
+    "Word",
     "identify_stack",
 ]
 
@@ -80,8 +80,8 @@ SAME_DAMPING = 0.05
 class StackAssignment:
     """The naming of N conditions of one motion, as arrays.
 
-    ``roots`` (N, 4) [1/s]; ``mode`` (N, 4) mode code per root (UNIDENTIFIED
-    when none); ``word`` (N, 7) identification word code per mode code (NO_WORD
+    ``roots`` (N, 4) [1/s]; ``mode`` (N, 4) mode code per root (Mode.UNIDENTIFIED
+    when none); ``word`` (N, 7) identification word code per mode code (Word.NONE
     when the mode is absent); ``ambiguous`` (N, 7) bool per mode code;
     ``unidentified`` (N,) bool; ``reading`` (N,) index of the chosen
     permutation in patterns.PERMUTATIONS; ``cost`` (N,) its cost; ``rival`` (N,) the
@@ -110,8 +110,8 @@ class StackAssignment:
         return self.pattern_codes[self.pattern[i]]
 
     def assignment(self, i: int):
-        """The per-condition physics.readings.Assignment of row ``i``, with its messages."""
-        from stabcheck.physics.readings import _assignment_of
+        """The per-condition physics.identification.readings.Assignment of row ``i``, with its messages."""
+        from stabcheck.physics.identification.readings import _assignment_of
 
         return _assignment_of(self, i)
 
@@ -289,9 +289,9 @@ def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssig
     concerned = verdict[every, np.clip(rival, 0, None)] & has_rival[:, None]  # (N, B)
     for k, base in enumerate(BASE[motion]):
         ambiguous[:, base] = concerned[:, k]
-    mode = np.where(unidentified[:, None], UNIDENTIFIED, chosen)
+    mode = np.where(unidentified[:, None], Mode.UNIDENTIFIED, chosen)
     word = words_stack(safe, mode, motion, modulus)
-    word[unidentified] = NO_WORD
+    word[unidentified] = Word.NONE
     return StackAssignment(
         motion,
         roots,

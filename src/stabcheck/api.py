@@ -57,8 +57,8 @@ def check(
     configuration file (default: the nearest stabcheck.yaml or pyproject.toml, as the command finds
     it); ``aircraft_class`` and ``category`` override the files' (the command's --class, --category);
     ``exclude``: glob patterns of paths not to enter (added to the configuration's). Folders are walked by
-    io.walk.expand_paths; ``-`` reads one file from standard input. Swept and uncertain conditions (SPEC
-    section 5): ``worst_case`` searches the uncertainty box per rule (--worst-case); a rule whose P(pass) at
+    io.walk.expand_paths; ``-`` reads one file from standard input. Swept and uncertain conditions (docs/envelopes.md
+    §5): ``worst_case`` searches the uncertainty box per rule (--worst-case); a rule whose P(pass) at
     a grid point is below ``min_probability`` fails (--min-probability); ``progress``
     (envelope.run.Progress) is told of the work done; ``jobs`` processes share the conditions' chunks (0:
     every core; the command's --jobs). Raises config.ConfigError for a configuration that
@@ -80,7 +80,7 @@ EXPORT_FORMATS = ("json", "python", "mat")
 
 
 def export(path: str | PathLike, export_format: str = "json", target=None) -> str | None:
-    """The state matrices A of x' = A x of every condition and motion of one file (SPEC section 8).
+    """The state matrices A of x' = A x of every condition and motion of one file (docs/file-format.md §8).
 
     ``json``: the JSON text (A rows, state names and units, axes); ``python``: Python source that
     builds python-control ``ss`` objects; ``mat``: writes a MATLAB file to ``target`` (a path or a

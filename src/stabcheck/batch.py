@@ -47,7 +47,7 @@ class ConditionResult:
     A view of one row of a checked chunk: ``analysis`` and ``checks`` (with their messages) are
     built from the arrays when first read. ``failure``: the physics.failure.Failure of a row that could not
     be analysed (its equations cannot be solved, or a number overflowed), else None. ``envelope``: the
-    envelope.results.EnvelopeResult of a swept or uncertain condition (SPEC section 5), else None.
+    envelope.results.EnvelopeResult of a swept or uncertain condition (docs/envelopes.md §5), else None.
     """
 
     __slots__ = ("_analysis", "_checks", "_source", "envelope", "failure")
@@ -96,7 +96,8 @@ class ConditionResult:
 
     @property
     def passed(self) -> bool:
-        """Every check passed and, for a swept or uncertain condition, every grid point passed (SPEC section 5)."""
+        """Every check passed and, for a swept or uncertain condition, every grid point passed (docs/envelopes.md
+        §5)."""
         return not self.failed and (self.envelope is None or self.envelope.passed)
 
     @property

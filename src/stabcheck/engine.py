@@ -114,7 +114,7 @@ def check_file(
 
 def missing_inputs(aircraft: Aircraft, config: Config, aircraft_class=None, category=None) -> list[Problem]:
     """What the configured rules need and the file does not give: Class, Category (MIL-F-8785C rules), and
-    n/α, which needs CLa or else the stability-axis Zw (SPEC section 8; every longitudinal block gives Zw)."""
+    n/α, which needs CLa or else the stability-axis Zw (docs/file-format.md §8; every longitudinal block gives Zw)."""
     wanted = needs(config.rules)
     users = {item: ", ".join(r for r in config.rules if item in REGISTRY[r].needs) for item in wanted}
     problems = []
@@ -186,7 +186,7 @@ def check_walk(
     """Check every file of a walk, each under its own guard: an internal error in one file is kept in its
     FileResult (``crash``, exit 3 at the end) and the other files are still checked.
 
-    All files are loaded first, so the run's size (grid points x samples, SPEC section 5) is checked before
+    All files are loaded first, so the run's size (grid points x samples, docs/envelopes.md §5) is checked before
     any work: over the limit, every file with a sweep or uncertainty is an error."""
     from stabcheck.envelope.options import over_limit, run_size
 
@@ -239,7 +239,7 @@ class Report:
     """What a run found: every file's result, under ``profile``.
 
     ``passed``: every file was checked and every evaluated check passed; ``exit_code`` is
-    the command's (SPEC section 4.1); ``to_json()`` is the document of ``--format json``.
+    the command's (docs/output.md §4.1); ``to_json()`` is the document of ``--format json``.
     """
 
     files: tuple
@@ -273,7 +273,7 @@ class Report:
 
 
 def exit_code(results) -> int:
-    """The exit-code contract (SPEC section 4.1), decided here only: 3 when checking a file met an
+    """The exit-code contract (docs/output.md §4.1), decided here only: 3 when checking a file met an
     internal error; else 2 when any file could not be checked, or when no check at all was evaluated
     (nothing was judged, so nothing may pass); else 1 when any check failed; else 0."""
     if any(r.crash is not None for r in results):

@@ -67,7 +67,8 @@ class FlightCondition:
     ``warnings``: InputWarning values found by the loader (plausibility); ``marks``
     maps a dimensional derivative key to (key path as written, line, column), so a
     warning on a stability-axis value points at the key the user wrote.
-    ``avl``: what the condition took from AVL files (SPEC section 8; io.avl_links.summary_of), None without them.
+    ``avl``: what the condition took from AVL files (docs/file-format.md §8; io.avl_links.summary_of), None without
+    them.
     """
 
     name: str

@@ -6,10 +6,27 @@ flight-phase Categories and Levels, axes, unit systems, profile and output-forma
 names. Nothing here computes; everything is a plain tuple or dict so that the
 command line can offer choices without importing numpy.
 
+The words of the code, one meaning each
+---------------------------------------
+- a **check** is one rule's verdict on one condition (rules.base.Check: passed True, False or None, value,
+  limit, margin, message); to *check* a file is to load, analyse and judge it (api.check, engine.check_file);
+  io's ``Checker`` validates the file's keys, which is loading, not checking.
+- a check **fails** (``passed`` False, rules.base.FAIL): the design breaks a rule, exit 1.
+- an **input error** (io.aircraft_file.InputError; ``FileResult.error``, the JSON's ``error``) is a file that
+  could not be checked: file, line, key and what was expected, exit 2. ``errors`` is never a list of checks.
+- a **failure** (physics.failure.Failure: ``kind``, ``detail``; ``StackAnalysis.failure(i)``,
+  ``ConditionResult.failure``) is a condition whose analysis produced nothing to judge: its equations cannot
+  be solved (``singular`` mass matrix, ``no-convergence`` of the eigenvalues) or a result is ``not-finite``.
+  A file condition with a failure is an input error (exit 2); a grid point with one is a *failed point*
+  (``PointResult.problem`` holds ``str(failure)``). ``failed`` arrays (``StackResult.failed``) mark these rows,
+  never failing checks. (JUnit's ``<failure>`` element is JUnit's word for a failing check.)
+- the asymptotic **error** of a mode (``AsymptoticResult.error``, the JSON's ``asymptotic.error``) is the
+  relative distance of the notes' root from the exact one: a number, not a fault.
+
 References
 ----------
-SPEC sections 1.1 (equations), 1.6 and 4.2 (mode keys), 2 and 2.1 (file keys);
-MIL-F-8785C (1980) sections 1.3 (Classes), 1.4 (Categories), 1.5 (Levels).
+docs/physics.md §1.1 (equations), §1.6 and docs/output.md §4.2 (mode keys), docs/file-format.md §2 and §2.1
+(file keys); MIL-F-8785C (1980) sections 1.3 (Classes), 1.4 (Categories), 1.5 (Levels).
 """
 
 from __future__ import annotations
@@ -30,14 +47,15 @@ ROLL_SPIRAL = "roll_spiral"
 LONGITUDINAL_MODES = (PHUGOID, SHORT_PERIOD)
 LATERAL_MODES = (DUTCH_ROLL, ROLL_SUBSIDENCE, SPIRAL)
 MODE_NAMES = LONGITUDINAL_MODES + LATERAL_MODES
-# Coupled modes the identification may find (SPEC sections 1.6 and 4.2), and the two modes each replaces.
+# Coupled modes the identification may find (docs/physics.md §1.6 and docs/output.md §4.2), and the two modes each
+# replaces.
 EXTRA_MODE_NAMES = (THIRD_OSCILLATORY, ROLL_SPIRAL)
 COUPLED = {
     frozenset((PHUGOID, SHORT_PERIOD)): THIRD_OSCILLATORY,
     frozenset((ROLL_SUBSIDENCE, SPIRAL)): ROLL_SPIRAL,
 }
 ALL_MODE_NAMES = MODE_NAMES + EXTRA_MODE_NAMES
-# The identification word of a mode (SPEC sections 1.6 and 4.2: ``modes.X.identification``).
+# The identification word of a mode (docs/physics.md §1.6 and docs/output.md §4.2: ``modes.X.identification``).
 IDENTIFICATION_WORDS = (
     "normal",
     "split",
@@ -71,13 +89,13 @@ LABEL = {
 }
 ASCII_LABEL = {name: label.replace("–", "-") for name, label in LABEL.items()}  # pictures and HTML: "roll-spiral"
 
-# --- states of the two 4x4 systems (SPEC section 1.1) ----------------------------------------------------------
+# --- states of the two 4x4 systems (docs/physics.md §1.1) ----------------------------------------------------------
 LONGITUDINAL_STATE = ("u", "w", "q", "theta")
 LATERAL_STATE = ("v", "p", "r", "phi")
 STATE_OF = {LONGITUDINAL: LONGITUDINAL_STATE, LATERAL: LATERAL_STATE}
 
 # --- derivative keys ---------------------------------------------------------------------------------------------
-# Dimensional derivatives the equations use, in the file's axes (SPEC section 1.1).
+# Dimensional derivatives the equations use, in the file's axes (docs/physics.md §1.1).
 LONGITUDINAL_KEYS = (
     "Xu",
     "Xw",
@@ -97,7 +115,7 @@ LONGITUDINAL_KEYS = (
 )
 LATERAL_KEYS = ("Yv", "Yp", "Yr", "Lv", "Lp", "Lr", "Nv", "Np", "Nr")
 
-# Keys of each derivative block of the file (SPEC section 2.1): per motion (required, optional), and other keys.
+# Keys of each derivative block of the file (docs/file-format.md §2.1): per motion (required, optional), and other keys.
 DERIVATIVES = "derivatives"
 CONCISE = "concise"
 COEFFICIENTS = "coefficients"
@@ -140,7 +158,7 @@ CONDITION_KEYS = (
     "uncertainty",
     "avl",
 )
-# A condition's ``avl`` names an AVL .st file, a mass block's ``avl`` an AVL .mass file (SPEC section 8).
+# A condition's ``avl`` names an AVL .st file, a mass block's ``avl`` an AVL .mass file (docs/file-format.md §8).
 
 # --- flying-qualities grading (MIL-F-8785C) ----------------------------------------------------------------------
 CLASSES = ("I", "II-L", "II-C", "III", "IV")
@@ -154,7 +172,7 @@ MIL_F_8785C = "mil-f-8785c"
 PROFILES = (NOTES, MIL_F_8785C)
 DEFAULT_PROFILE = NOTES
 FORMATS = ("table", "json", "github", "junit", "html", "csv")
-# --- pictures (SPEC section 7): `stabcheck plot --kind`, `stabcheck map --format` ----------------------------------
+# --- pictures (docs/output.md §7): `stabcheck plot --kind`, `stabcheck map --format` ----------------------------------
 PICTURE_KINDS = ("poles", "cap", "dutch-roll", "response")
 PICTURE_SUFFIXES = (".png", ".svg", ".pdf")
 MAP_FORMATS = ("png", "svg", "pdf", "json")

@@ -1,4 +1,4 @@
-"""The stabcheck command: a thin layer over the Python API (SPEC sections 4.1 and 9).
+"""The stabcheck command: a thin layer over the Python API (docs/output.md §4.1 and §9).
 
 ``main`` (cli.plain) is the console script: the plain ``stabcheck FILE...`` is parsed there without click,
 everything else goes to the click group (cli.group) with one module per subcommand group: check.py,

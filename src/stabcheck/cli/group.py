@@ -1,7 +1,7 @@
 """The click command group and its entry point (the exit codes and the guard it shares are in cli.run).
 
 ``stabcheck FILE...`` is ``stabcheck check FILE...``; other subcommands stand beside it, and a first
-argument that names one is that subcommand (a file of that name is written ``./NAME``; SPEC section 9).
+argument that names one is that subcommand (a file of that name is written ``./NAME``; docs/output.md §9).
 cli.plain runs the plain form without click and hands everything else to ``main`` here.
 """
 

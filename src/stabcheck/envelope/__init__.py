@@ -1,4 +1,4 @@
-"""Envelopes and uncertainty (SPEC section 5).
+"""Envelopes and uncertainty (docs/envelopes.md §5).
 
 The sweep and uncertainty grammar, grid points, sampling, worst-case search.
 """

@@ -1,4 +1,4 @@
-"""A chunk of grid points kept as arrays (SPEC section 5): what the reports read without an object per point.
+"""A chunk of grid points kept as arrays (docs/envelopes.md §5): what the reports read without an object per point.
 
 envelope/run.py checks the valid points of a sweep chunk as one stack (batch.check_chunks) and keeps
 the checked chunk in a GridColumns. The verdicts, Levels, failed rules and worst points, and the cells

@@ -1,4 +1,4 @@
-"""Grid points of a sweep (SPEC section 5): the Cartesian product of its axes, and each point as a condition.
+"""Grid points of a sweep (docs/envelopes.md §5): the Cartesian product of its axes, and each point as a condition.
 
 Order: the axes in the order the file writes them, the first axis varying slowest
 (row-major, as ``itertools.product`` and ``numpy.unravel_index`` with C order), so
@@ -51,7 +51,7 @@ def apply_point(condition: dict, names, row, base_name: str | None = None) -> di
     The ``sweep`` and ``uncertainty`` keys are dropped and the point is named by its values
     (from ``base_name``, default the condition's ``name``). Setting ``rho`` removes a written
     ``altitude`` and the reverse; ``mass.m`` removes a written ``mass.W`` and the reverse
-    (the condition's ``mass`` is an override of the file's, SPEC section 2). The input is
+    (the condition's ``mass`` is an override of the file's, docs/file-format.md §2). The input is
     not modified.
     """
     point = {k: copy.deepcopy(v) for k, v in condition.items() if k not in ENVELOPE_KEYS}

@@ -1,4 +1,4 @@
-"""What a run of swept and uncertain conditions is asked for (SPEC section 5), and how big it is.
+"""What a run of swept and uncertain conditions is asked for (docs/envelopes.md §5), and how big it is.
 
 Light on purpose: a run without a sweep reads only this module of envelope/ (the options of the
 command and of stabcheck.check, and the size check made before any work); envelope/run.py is
@@ -11,7 +11,7 @@ from typing import Protocol
 
 from stabcheck.records import record
 
-MAX_CONDITIONS = 10**8  # grid points x samples, per condition and per run (SPEC section 5)
+MAX_CONDITIONS = 10**8  # grid points x samples, per condition and per run (docs/envelopes.md §5)
 DEFAULT_MIN_PROBABILITY = 0.95
 
 
@@ -46,7 +46,7 @@ def conditions_of(condition) -> int:
 
 
 def run_size(aircraft_list) -> int:
-    """Conditions in a whole run (SPEC section 5: at most MAX_CONDITIONS, checked before any work)."""
+    """Conditions in a whole run (docs/envelopes.md §5: at most MAX_CONDITIONS, checked before any work)."""
     return sum(conditions_of(c) for aircraft in aircraft_list for c in aircraft.conditions)
 
 

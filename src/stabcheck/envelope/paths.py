@@ -1,4 +1,4 @@
-"""Paths into a flight condition (SPEC section 5): which numbers a sweep or an uncertainty may vary.
+"""Paths into a flight condition (docs/envelopes.md §5): which numbers a sweep or an uncertainty may vary.
 
 A path names one number of the condition: ``V``, ``rho``, ``altitude``, ``g``, ``CL``, ``alpha0``
 (axes: body only), ``gamma0``, ``mass.m|W|A|B|C|E`` or ``<block>.K`` for a key K of the derivative

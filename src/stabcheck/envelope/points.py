@@ -1,4 +1,4 @@
-"""Many points of a swept or uncertain condition as one ConditionStack, built from arrays (SPEC section 5).
+"""Many points of a swept or uncertain condition as one ConditionStack, built from arrays (docs/envelopes.md §5).
 
 ``build_points(condition, names, rows, filename)`` takes the nominal condition and the (P, k) values at
 the paths ``names`` and builds the physics.stack.ConditionStack of every valid row directly as arrays:
@@ -18,7 +18,7 @@ the loader does to a point's mapping (envelope.grid.apply_point):
   every product rounds as it does for one condition.
 
 Validity, on arrays: a row is *suspect* when a varied number is not finite, a quantity that must be
-positive is not (SPEC section 2), an altitude is outside the ISA table, alpha0 or gamma0 is outside
+positive is not (docs/file-format.md §2), an altitude is outside the ISA table, alpha0 or gamma0 is outside
 +-89 deg, A C - E^2 <= 1e-9 A C (io.validity.check_inertia), a quantity of io.validity.physics_defined is
 not positive and finite, or one of its products and quotients comes within one decade of the 1e+-250
 bound (judged with numpy's log10; the loader's own judgement decides). Each suspect row, and only

@@ -1,9 +1,9 @@
-"""What an envelope run found (SPEC section 5): one compact record per grid point, and the whole envelope.
+"""What an envelope run found (docs/envelopes.md §5): one compact record per grid point, and the whole envelope.
 
 Values only; envelope/run.py builds them and the renderers (report/) read them. A grid point keeps
 its modes' characteristics and its checks, not the full analysis (eigenvectors, shapes,
 non-dimensional parameters), so a sweep of 10^4 points stays small in memory; the full record of
-SPEC section 4.2 is the nominal condition's (engine.ConditionResult).
+docs/output.md §4.2 is the nominal condition's (engine.ConditionResult).
 
 Decisions:
 - A grid point that is not a valid flight condition (``point_condition`` raises InputError) or

@@ -1,4 +1,4 @@
-"""Evaluate a swept or uncertain condition (SPEC section 5): every grid point, Monte Carlo, worst case.
+"""Evaluate a swept or uncertain condition (docs/envelopes.md §5): every grid point, Monte Carlo, worst case.
 
 The points are built as one stack from arrays (envelope.points.build_points: no mapping, loader run or
 FlightCondition per point; a point that is not valid keeps the loader's problem text). Grid points are
@@ -299,7 +299,7 @@ def _search(
     for rule, j in rules.items():
         check = point.checks[j]
         if check.passed is None or (check.margin is None and check.passed):
-            continue  # not evaluated, or a rule without a margin (SPEC section 6): nothing to minimise
+            continue  # not evaluated, or a rule without a margin (docs/rules.md §6): nothing to minimise
         order = np.argsort(keep_m[:, j], kind="stable")[:KEEP]
         init = keep_x[order][np.isfinite(keep_m[order, j])]
 

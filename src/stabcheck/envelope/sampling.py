@@ -1,4 +1,4 @@
-"""Monte Carlo samples of the uncertain parameters, and Wilson score intervals (SPEC section 5).
+"""Monte Carlo samples of the uncertain parameters, and Wilson score intervals (docs/envelopes.md §5).
 
 Sampling scheme (repeatable, independent of how the work is chunked): sample i belongs to
 block i // BLOCK; block j draws from its own generator

@@ -1,4 +1,4 @@
-"""Worst case over the uncertainty box: the least margin a rule can have (SPEC sections 5 and 6).
+"""Worst case over the uncertainty box: the least margin a rule can have (docs/envelopes.md §5 and docs/rules.md §6).
 
 Optimisation-based clearance (Varga, Hansson & Puyou (2012), *Optimization Based Clearance
 of Flight Control Laws*, Springer LNCIS 416): minimise the rule's margin (positive when

@@ -1,4 +1,4 @@
-"""The ``sweep:`` and ``uncertainty:`` keys of a flight condition (SPEC section 5), validated.
+"""The ``sweep:`` and ``uncertainty:`` keys of a flight condition (docs/envelopes.md §5), validated.
 
 A *path* names one number of the condition: ``V``, ``rho``, ``altitude``, ``g``, ``CL``,
 ``alpha0``, ``gamma0``, ``mass.m|W|A|B|C|E`` or ``<block>.K`` for a key K of the derivative

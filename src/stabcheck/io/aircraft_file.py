@@ -1,4 +1,4 @@
-"""Aircraft file format 1 (SPEC section 2): YAML to frozen model values.
+"""Aircraft file format 1 (docs/file-format.md §2): YAML to frozen model values.
 
 The one place where input is validated and where units, angles and derivative
 forms are converted; everything downstream sees dimensional derivatives in the

@@ -1,4 +1,5 @@
-"""An aircraft file's links to AVL files (SPEC section 8): ``avl: FILE.st`` in a condition, ``mass: {avl: FILE.mass}``.
+"""An aircraft file's links to AVL files (docs/file-format.md §8): ``avl: FILE.st`` in a condition, ``mass: {avl:
+FILE.mass}``.
 
 The loader (io/aircraft_file.py) calls these while it validates a condition: they read the
 AVL files (avl.read_st, avl.read_mass), record their problems in the aircraft file's Checker

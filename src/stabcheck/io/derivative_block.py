@@ -1,4 +1,4 @@
-"""The derivative block of a flight condition (SPEC section 2.1): its keys read per motion, as written.
+"""The derivative block of a flight condition (docs/file-format.md §2.1): its keys read per motion, as written.
 
 ``derivatives``, ``concise`` or ``coefficients`` (io.forms.FORMS gives each block's keys and its
 conversion to dimensional derivatives); a motion is given whole or not at all.

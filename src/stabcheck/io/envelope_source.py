@@ -1,4 +1,4 @@
-"""What the loader keeps of a swept or uncertain condition (SPEC section 5) to build any of its points.
+"""What the loader keeps of a swept or uncertain condition (docs/envelopes.md §5) to build any of its points.
 
 The loader (io/aircraft_file.py) validates a condition's ``sweep``/``uncertainty`` keys here and keeps the
 condition as written; ``aircraft_file.point_condition`` later builds each grid point or sample from it with

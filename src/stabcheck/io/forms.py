@@ -1,4 +1,4 @@
-"""Derivative forms to dimensional derivatives (SPEC section 2.1), and the registry FORMS of blocks.
+"""Derivative forms to dimensional derivatives (docs/file-format.md §2.1), and the registry FORMS of blocks.
 
 Pure functions on dicts of floats: each returns the dimensional derivatives of
 dynamics.LONGITUDINAL_KEYS / LATERAL_KEYS (missing optional keys are zero), in

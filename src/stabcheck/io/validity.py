@@ -1,5 +1,6 @@
-"""Physical-validity checks of a flight condition (SPEC sections 1.2 and 2): values a motion needs, inertias,
-products and quotients of the non-dimensionalisation, and where each derivative was written.
+"""Physical-validity checks of a flight condition (docs/physics.md §1.2 and docs/file-format.md §2): values a
+motion needs, inertias, products and quotients of the non-dimensionalisation, and where each derivative was
+written.
 
 Each check records its Problem on the loader's Checker, naming the key as written; the loader
 (io/aircraft_file.py) calls them once a condition's numbers are read.
@@ -17,7 +18,8 @@ SINGULAR_INERTIA = 1e-9
 # A product or quotient of the non-dimensionalisation beyond 1e+-250 leaves no room for the analysis's own
 # products (t*^2, q* c^2 times a derivative) before a float overflows (1.8e308) or underflows (5e-324).
 DEGENERATE_EXPONENT = 250
-# The stability-axis derivative each sign warning is about -> the coefficient key that sets it (SPEC 2.1).
+# The stability-axis derivative each sign warning is about -> the coefficient key that sets it
+# (docs/file-format.md §2.1).
 _BETA_OF = {v: beta for beta, v in forms.SIDESLIP_FORMS.items()}
 COEFFICIENT_OF = {
     "Xu": ("CDu", "CD"),
@@ -42,8 +44,8 @@ def check_inertia(check: Checker, path: tuple, A: float, C: float, E: float, whe
 
 
 def physics_defined(check: Checker, path: tuple, keys: dict) -> bool:
-    """Whether the products and quotients of SPEC 1.2 are finite and non-zero; else an error naming the key
-    whose magnitude is most extreme (a chord of 1e-300, a speed that overflows rho V^2 S)."""
+    """Whether the products and quotients of docs/physics.md §1.2 are finite and non-zero; else an error naming
+    the key whose magnitude is most extreme (a chord of 1e-300, a speed that overflows rho V^2 S)."""
     value = {k: v for k, (v, _p) in keys.items()}
     for key, number in value.items():  # m = W/g can underflow to 0 although W > 0
         if not (number > 0 and math.isfinite(number)):

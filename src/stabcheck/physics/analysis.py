@@ -20,7 +20,7 @@ from stabcheck.physics.motion_stack import MotionStack
 from stabcheck.records import field, record
 from stabcheck.vocabulary import EXTRA_MODE_NAMES, LATERAL, LONGITUDINAL, MODES_OF, ROLL_SPIRAL
 
-# (key, sign that is suspicious, what it means); judged on stability-axis values (SPEC section 2).
+# (key, sign that is suspicious, what it means); judged on stability-axis values (docs/file-format.md §2).
 SIGN_WARNINGS = (
     ("Xu", 1, "Xu > 0: drag falls as speed rises"),
     ("Zw", 1, "Zw > 0: lift falls as incidence rises"),

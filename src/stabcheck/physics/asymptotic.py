@@ -1,4 +1,4 @@
-"""The lecture notes' asymptotic approximations to the five modes (SPEC section 1.3).
+"""The lecture notes' asymptotic approximations to the five modes (docs/physics.md §1.3).
 
 Each function takes non-dimensional parameters (nondimensional.py), arrays
 allowed, and returns non-dimensional roots Lambda = lambda t*. Where a formula
@@ -11,7 +11,7 @@ References
 Lecture notes eqs. 8 (phugoid), 9 (short period), 11 (Dutch roll), 12 (roll
 subsidence) and 13 (spiral), after Graham (1999), "Asymptotic analysis of the
 classical aircraft stability equations", Aeronautical Journal, pp. 95-103;
-misprints corrected as listed in SPEC section 1.3.
+misprints corrected as listed in docs/physics.md §1.3.
 """
 
 from __future__ import annotations
@@ -122,7 +122,7 @@ def spiral(lv, lp, lr, nv, np_, nr, c_, CL):
 
 # --- one mode's approximation in N conditions, as physics.stack keeps it -----------------------------------------
 
-# Asymptotic reasons, per mode (SPEC 1.3), as the report prints them.
+# Asymptotic reasons, per mode (docs/physics.md §1.3), as the report prints them.
 REASONS = {
     PHUGOID: "Omega_ph = (-zu CL/2)^(1/2) needs -zu CL > 0; the quadratic's real roots are shown",
     SHORT_PERIOD: "Omega_sp needs mu_c(-mw) + mq zw > 0; the quadratic's real roots are shown",

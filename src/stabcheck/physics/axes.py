@@ -1,4 +1,4 @@
-"""Body axes at trim incidence to stability axes (SPEC section 1.4).
+"""Body axes at trim incidence to stability axes (docs/physics.md §1.4).
 
 A rotation by the trim incidence alpha0 about y. Vectors in the x-z plane
 transform with R = [[cos a, sin a], [-sin a, cos a]]; derivative matrices as

@@ -1,4 +1,4 @@
-"""Eigenvalues to mode characteristics (SPEC section 1.5).
+"""Eigenvalues to mode characteristics (docs/physics.md §1.5).
 
 For an oscillatory pair lambda = sigma +/- j omega: natural frequency
 omega_n = |lambda| [rad/s], damping ratio zeta = -sigma/omega_n, damped period

@@ -1,4 +1,4 @@
-"""The two linear 4x4 systems of small perturbations (SPEC section 1.1).
+"""The two linear 4x4 systems of small perturbations (docs/physics.md §1.1).
 
 Written ``M x' = K x`` and solved as ``x' = M^-1 K x``. Every argument may be
 an array: a stack of n flight conditions gives matrices of shape (n, 4, 4).

@@ -9,7 +9,7 @@
 
 and scatters the results back into arrays of all N rows (NaN, -1 or False where the motion is
 absent). As physics.stack, written so that a stack of one gives the same numbers, to the last bit,
-as any row of a larger stack. References: SPEC sections 1.1-1.6; the modules named above.
+as any row of a larger stack. References: docs/physics.md §1.1-1.6; the modules named above.
 """
 
 from __future__ import annotations
@@ -93,8 +93,8 @@ def _solve_rows(mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, error
 
 
 def _rotate(vectors: np.ndarray, alpha0: np.ndarray, rows: tuple) -> np.ndarray:
-    """Eigenvectors with components ``rows`` rotated from body to stability axes (SPEC 1.4); a row at alpha0 0 is
-    unchanged (``vectors`` itself when every row is)."""
+    """Eigenvectors with components ``rows`` rotated from body to stability axes (docs/physics.md §1.4); a row at
+    alpha0 0 is unchanged (``vectors`` itself when every row is)."""
     level = alpha0 == 0
     if level.all():
         return vectors

@@ -1,4 +1,4 @@
-"""Non-dimensional parameters of the lecture notes (SPEC section 1.2).
+"""Non-dimensional parameters of the lecture notes (docs/physics.md §1.2).
 
 All inputs are stability-axis dimensional derivatives in one consistent set of
 units; every result is dimensionless except the time unit t* [s].
@@ -6,7 +6,7 @@ units; every result is dimensionless except the time unit t* [s].
 References
 ----------
 Lecture notes, sections 1.4 and 1.5 (parameter definitions beneath eqs. 7 and
-10), with the misprint mwdot = Mwdot/(rho S c^2) corrected (SPEC section 1.3).
+10), with the misprint mwdot = Mwdot/(rho S c^2) corrected (docs/physics.md §1.3).
 """
 
 from __future__ import annotations

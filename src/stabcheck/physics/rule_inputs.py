@@ -3,7 +3,7 @@
 ``RuleInputs.from_stack`` reads a physics.stack.StackAnalysis (arrays only); ``RuleInputs.from_analyses``
 builds the same arrays from per-condition analyses (physics.analysis.ConditionAnalysis or a stand-in),
 for rules judged outside a stack. n/alpha comes from CL_alpha when given, else from the stability-axis
-Zw (SPEC section 8; MIL-F-8785C section 6.2.5); |phi/beta|_d from the Dutch roll's eigenvector.
+Zw (docs/file-format.md §8; MIL-F-8785C section 6.2.5); |phi/beta|_d from the Dutch roll's eigenvector.
 """
 
 from __future__ import annotations
@@ -180,7 +180,7 @@ N_ALPHA_SOURCES = ("CLa", "Zw")
 
 def _n_alpha(condition, stability: dict) -> tuple[float, int]:
     """(n/alpha [g/rad], source code): rho V^2 S CL_alpha / (2 m g) from CL_alpha (MIL-F-8785C section 6.2.5),
-    else -Zw V / (m g) from the stability-axis Zw (SPEC section 8); (NaN, -1) without either."""
+    else -Zw V / (m g) from the stability-axis Zw (docs/file-format.md §8); (NaN, -1) without either."""
     c = condition
     if c is None:
         return np.nan, -1

@@ -1,4 +1,4 @@
-"""Mode shapes: what each state does in a mode, from its eigenvector (SPEC section 1.5).
+"""Mode shapes: what each state does in a mode, from its eigenvector (docs/physics.md §1.5).
 
 The eigenvector of a root is made dimensionless with the notes' scales
 (u/V, w/V = alpha, q c/2V, theta; beta = v/V, p b/2V, r b/2V, phi) and divided

@@ -21,7 +21,7 @@ Each motion goes through the pipeline in physics.motion_stack (``analyse_motion`
 that a stack of one gives the same numbers, to the last bit, as any row of a larger stack:
 ``analysis.analyse(condition)`` is that stack of one.
 
-References: SPEC sections 1.1-1.6; the modules named above.
+References: docs/physics.md §1.1-1.6; the modules named above.
 """
 
 from __future__ import annotations
@@ -50,7 +50,7 @@ LATERAL_PARAMETERS = ("yv", "yp", "yr", "lv", "nv", "lp", "lr", "np", "nr", "a_"
 
 @record(frozen=True)
 class ConditionStack:
-    """N flight conditions as arrays (SPEC 1.1 units: any consistent set; angles in rad).
+    """N flight conditions as arrays (docs/physics.md §1.1 units: any consistent set; angles in rad).
 
     ``flight``: name -> (N,) float for every name of FLIGHT_FIELDS (NaN where not given: A, C, E
     without lateral derivatives, B or c without longitudinal ones, CLa); ``derivatives``: motion ->

@@ -1,6 +1,6 @@
-"""State-space form of the two linear systems, for MATLAB and python-control (SPEC section 8).
+"""State-space form of the two linear systems, for MATLAB and python-control (docs/file-format.md §8).
 
-x' = A x with A = M^-1 K from equations.py (SPEC section 1.1), in the file's axes
+x' = A x with A = M^-1 K from equations.py (docs/physics.md §1.1), in the file's axes
 and units: x = (u, w, q, theta) and (v, p, r, phi). The exact roots stabcheck
 reports are the eigenvalues of these A.
 """

@@ -1,4 +1,4 @@
-"""The picture commands behind ``stabcheck plot`` and ``stabcheck map`` (SPEC sections 7 and 9), and the HTML report.
+"""The picture commands behind ``stabcheck plot`` and ``stabcheck map`` (docs/output.md §7 and §9), and the HTML report.
 
 One module per command, on what they share (``figures``: matplotlib on demand, figures, output
 files, checked files): ``plot_command`` (``stabcheck plot``), ``map_command`` (``stabcheck map``),

@@ -1,4 +1,5 @@
-"""Pole maps of swept and uncertain conditions (SPEC sections 5 and 7): a sweep's loci, an uncertainty run's cloud.
+"""Pole maps of swept and uncertain conditions (docs/envelopes.md §5 and docs/output.md §7): a sweep's loci, an
+uncertainty run's cloud.
 
 - **Sweep** (``sweep_loci``, ``sweep_colouring``): every grid point's exact roots per mode, read from the
   envelope.results.EnvelopeResult the engine attached to the condition (``PointResult.modes[m].exact``),
@@ -28,7 +29,7 @@ from stabcheck.records import record
 
 CLOUD_SAMPLES = 2000  # samples re-drawn for a cloud, over all grid points
 
-# The unit of a swept path in the file's units (SPEC section 2): SI, imperial.
+# The unit of a swept path in the file's units (docs/file-format.md §2): SI, imperial.
 _PATH_UNITS = {
     "V": ("m/s", "ft/s"),
     "altitude": ("m", "ft"),

@@ -1,4 +1,4 @@
-"""The HTML report (SPEC section 4.2) with each condition's pole map inlined as SVG, and for a swept or
+"""The HTML report (docs/output.md §4.2) with each condition's pole map inlined as SVG, and for a swept or
 uncertain condition its loci or cloud of sampled roots (plots.envelope_figures).
 
 The page is built by stabcheck.report.html.render_html from the JSON report; without matplotlib

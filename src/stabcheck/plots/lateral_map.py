@@ -65,7 +65,7 @@ def _lines(x, y, z, level: float) -> list:
 
 
 def boundaries(grid: LateralGrid, altitude: float | None = None, spiral_limit: float = 20.0) -> list[dict]:
-    """The map's boundary polylines, as SPEC section 7's JSON records.
+    """The map's boundary polylines, as docs/output.md §7's JSON records.
 
     Returns [{"mode": "dutch_roll" | "spiral", "kind": "neutral" | "time-to-double-20s",
     "altitude": altitude, "points": [[x, y], ...]}], one record per polyline, in the grid's
@@ -123,10 +123,10 @@ def lateral_stack(
     """A physics.stack.ConditionStack of the condition's lateral motion, one row per (x, y) value.
 
     ``coefficients`` False: ``x_key``, ``y_key`` are lateral derivatives (vocabulary.LATERAL_KEYS) set to the
-    values, every other derivative held as written (SPEC section 5). True: they are lateral coefficients
+    values, every other derivative held as written (docs/envelopes.md §5). True: they are lateral coefficients
     (COEFFICIENT_DERIVATIVES) and each row's whole dimensional set is recomputed from the coefficients by
     io/forms.coefficients_lateral at rho = density_ratio x the condition's rho (a coefficients block at another
-    altitude, SPEC section 5). The longitudinal motion is left out (the map reads lateral modes only).
+    altitude, docs/envelopes.md §5). The longitudinal motion is left out (the map reads lateral modes only).
     """
     from stabcheck.io.forms import coefficients_lateral
     from stabcheck.physics.stack import ConditionStack
@@ -178,8 +178,8 @@ def stack_evaluator(
     ``dutch_sigma``: StackResult.modes["dutch_roll"]["sigma"], the Dutch roll's largest real part; NaN where
     no Dutch roll is identified (those cells draw no boundary). ``spiral_lambda``: the spiral's root
     (modes["spiral"]["sigma"]); where the roll and spiral have joined into a roll-spiral oscillation the
-    pair's real part (modes["roll_spiral"]["sigma"]), as spiral-time-to-double judges that pair (SPEC
-    section 1.6) — so the spiral boundaries there mark where the coupled oscillation becomes neutral or
+    pair's real part (modes["roll_spiral"]["sigma"]), as spiral-time-to-double judges that pair (docs/physics.md
+    §1.6) — so the spiral boundaries there mark where the coupled oscillation becomes neutral or
     doubles in T2_min; NaN where neither is identified. ``config``: the rules run with the naming (the
     real parts do not depend on it; default the shipped ``notes``).
     """

@@ -1,6 +1,6 @@
-"""``stabcheck map`` (SPEC section 7): the lateral stability map of one condition, as a picture or as JSON.
+"""``stabcheck map`` (docs/output.md §7): the lateral stability map of one condition, as a picture or as JSON.
 
-Exit codes follow SPEC section 4.1: 0 the map was written, 2 a file could not be checked,
+Exit codes follow docs/output.md §4.1: 0 the map was written, 2 a file could not be checked,
 a usage error, or matplotlib (contourpy for JSON) missing, with the install line.
 """
 
@@ -63,7 +63,7 @@ def _block_of(path: str, index: int) -> str | None:
 
 
 def lateral_map_data(path: str, options: dict, evaluator=None) -> tuple:
-    """The map of one file's condition: (grids [(altitude, LateralGrid)], SPEC section 7 JSON dict, T2_min [s]).
+    """The map of one file's condition: (grids [(altitude, LateralGrid)], docs/output.md §7 JSON dict, T2_min [s]).
 
     ``evaluator``: the factory of the grid's evaluation, ``evaluator(condition, x_key, y_key, coefficients,
     density_ratio, config) -> evaluate(x_grid, y_grid) -> (dutch_sigma, spiral_lambda)`` [1/s], with x_key,
@@ -98,7 +98,7 @@ def lateral_map_data(path: str, options: dict, evaluator=None) -> tuple:
         x_range, y_range = x_range or found_x, y_range or found_y
     altitudes = options.get("altitudes") or [None]
     grids = []
-    if altitudes != [None] and block != "coefficients":  # once per condition, as SPEC section 5 asks
+    if altitudes != [None] and block != "coefficients":  # once per condition, as docs/envelopes.md §5 asks
         print(
             f"stabcheck: {path}: warning: the {block} block is held as written at every altitude (SPEC section 5), "
             "so its boundaries do not move and are drawn once; write coefficients to see them move",

@@ -1,6 +1,6 @@
-"""``stabcheck plot`` (SPEC section 9): pole maps, the MIL-F-8785C CAP and Dutch roll charts, time responses.
+"""``stabcheck plot`` (docs/output.md §9): pole maps, the MIL-F-8785C CAP and Dutch roll charts, time responses.
 
-Exit codes follow SPEC section 4.1: 0 a picture was written, 2 a file could not be checked,
+Exit codes follow docs/output.md §4.1: 0 a picture was written, 2 a file could not be checked,
 a usage error, or matplotlib missing (with the install line).
 """
 

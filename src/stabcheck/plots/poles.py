@@ -1,4 +1,4 @@
-"""The s-plane: exact and asymptotic roots of one condition with the notes' rule boundaries (SPEC section 7).
+"""The s-plane: exact and asymptotic roots of one condition with the notes' rule boundaries (docs/output.md §7).
 
 Every function draws on a matplotlib ``ax`` it is given and returns what it drew
 (a dict of counts, positions and artists), as python-control's pole-zero plots do;

@@ -1,4 +1,4 @@
-"""Free responses of the linear motions: x(t) = expm(A t) x0 for a unit x0 in each state (SPEC section 7).
+"""Free responses of the linear motions: x(t) = expm(A t) x0 for a unit x0 in each state (docs/output.md §7).
 
 A = M^-1 K is the state matrix of equations.py (stability or body axes as the file gives
 them); states (u, w, q, theta) and (v, p, r, phi). The time span follows the slowest

@@ -1,4 +1,4 @@
-"""``--format csv``: one row per grid point (SPEC section 5), readable by pandas and a spreadsheet.
+"""``--format csv``: one row per grid point (docs/envelopes.md §5), readable by pandas and a spreadsheet.
 
 Columns, in this order and with these names: ``file``, ``aircraft``, ``condition``, ``point`` (the grid
 point's name; a condition without a sweep is one row named as itself), ``passed``, ``level``, ``problem``,

@@ -1,4 +1,4 @@
-"""Two design revisions side by side (SPEC section 8, ``stabcheck diff OLD NEW``).
+"""Two design revisions side by side (docs/file-format.md §8, ``stabcheck diff OLD NEW``).
 
 ``compare(old, new)`` turns two engine.FileResult into a ``Diff``: conditions matched
 by name (the rest by position, said so), per mode the exact characteristics of both

@@ -1,8 +1,8 @@
-"""The JSON report as one self-contained HTML page (SPEC section 7): the CI artifact a reviewer opens.
+"""The JSON report as one self-contained HTML page (docs/output.md §7): the CI artifact a reviewer opens.
 
 No network, no scripts, no external fonts or stylesheets: one file with an inline
 stylesheet and each condition's figures as inline SVG. A swept or uncertain condition
-(SPEC section 5) adds its failed grid points, P(pass) per rule with the 95 % Wilson interval
+(docs/envelopes.md §5) adds its failed grid points, P(pass) per rule with the 95 % Wilson interval
 (at the grid point of least P), the worst case per rule, and its loci or cloud, failures first.
 Readable without JavaScript; PASS and FAIL are written as text as well as coloured. Every name from the input is
 escaped (html.escape). Pure string building: no matplotlib here, the figures are
@@ -147,7 +147,7 @@ def _probability_rows(condition: dict) -> list[tuple]:
 
 
 def _probability_table(condition: dict) -> str:
-    """P(pass) per rule with its 95 % Wilson score interval, failures first (SPEC section 5)."""
+    """P(pass) per rule with its 95 % Wilson score interval, failures first (docs/envelopes.md §5)."""
     many = len(condition.get("points", [])) > 1
     order = {True: 0, False: 1, None: 2}
     rows = []
@@ -262,7 +262,8 @@ def _failed_points(condition: dict) -> str:
 
 
 def _envelope(path: str | None, condition: dict, figures: dict) -> str:
-    """A swept or uncertain condition's grid points (SPEC section 5): failed points, P(pass), worst cases, figure."""
+    """A swept or uncertain condition's grid points (docs/envelopes.md §5): failed points, P(pass), worst cases,
+    figure."""
     points = condition.get("points", [])
     failed = sum(p.get("passed") is False for p in points)
     sweep, uncertainty = condition.get("sweep") or {}, condition.get("uncertainty")
@@ -335,7 +336,7 @@ def _file(entry: dict, figures: dict) -> str:
 
 
 def render_html(report_json: dict, figures: dict[str, str], notice: str | None = None) -> str:
-    """One self-contained HTML page of a stabcheck JSON report (SPEC section 4.2).
+    """One self-contained HTML page of a stabcheck JSON report (docs/output.md §4.2).
 
     ``figures``: figure_key(path, condition name) -> SVG text (matplotlib's ``savefig(format="svg")``),
     inlined under that condition; for a swept or uncertain condition also envelope_figure_key(...) -> its loci

@@ -1,4 +1,4 @@
-"""Findings to the JSON report of SPEC section 4.2 (plain dicts for json.dumps)."""
+"""Findings to the JSON report of docs/output.md §4.2 (plain dicts for json.dumps)."""
 
 from __future__ import annotations
 
@@ -209,12 +209,12 @@ def crash_dict(result) -> dict:
 
 
 def json_report(results, profile: str = "notes") -> dict:
-    """The JSON document of SPEC section 4.2 as a value, every string safe to encode (text_safety.json_safe)."""
+    """The JSON document of docs/output.md §4.2 as a value, every string safe to encode (text_safety.json_safe)."""
     return json_safe(document(results, profile))
 
 
 def document(results, profile: str = "notes", lazy: bool = False) -> dict:
-    """The JSON document of SPEC section 4.2 as a value, strings as the files and results give them; ``lazy``:
+    """The JSON document of docs/output.md §4.2 as a value, strings as the files and results give them; ``lazy``:
     grid points as report.json_text.Items, built as they are written."""
     files = []
     for r in results:

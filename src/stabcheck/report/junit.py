@@ -75,7 +75,7 @@ def _suite(parent: ET.Element, result) -> ET.Element:
 
 
 def _points(suite: ET.Element, result, condition, envelope, counts: dict) -> None:
-    """One test case per rule per grid point, named by the rule and the point's values (SPEC section 5)."""
+    """One test case per rule per grid point, named by the rule and the point's values (docs/envelopes.md §5)."""
     from stabcheck.report.points_ci import rule_outcomes, values_text
 
     classname = f"{result.aircraft.name}/{condition.name}"

@@ -1,4 +1,5 @@
-"""What the CI formats say about a swept or uncertain condition (SPEC section 5): why a rule fails at a grid point.
+"""What the CI formats say about a swept or uncertain condition (docs/envelopes.md §5): why a rule fails at a grid
+point.
 
 ``rule_outcomes(point)`` gives, per rule judged at the point, (passed, message): the nominal check's
 message, then "P(pass) 0.93 < 0.95 (930 of 1000 samples)" when the probability is too low, then the

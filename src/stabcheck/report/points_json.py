@@ -1,9 +1,9 @@
-"""The JSON of a swept or uncertain condition (SPEC section 5): ``sweep``, ``uncertainty`` and compact ``points``.
+"""The JSON of a swept or uncertain condition (docs/envelopes.md §5): ``sweep``, ``uncertainty`` and compact ``points``.
 
 Each point: ``{"name", "values", "passed", "level", "problem", "modes": {mode: {eigenvalues, natural_frequency,
 damping_ratio, period, time_to_half, time_to_double, time_constant, identification}}, "checks": [{rule, passed,
 value, margin}], "probability": {rule: {p, low, high, n}, "all": {...}}, "redrawn", "worst": {rule: {margin,
-margin_unit, values, failed, found_by, sampled_margin}}}``. The full record of SPEC section 4.2 is the nominal
+margin_unit, values, failed, found_by, sampled_margin}}}``. The full record of docs/output.md §4.2 is the nominal
 condition's only.
 """
 

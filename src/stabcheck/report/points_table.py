@@ -1,4 +1,4 @@
-"""The table of a swept or uncertain condition (SPEC section 5), printed after its nominal condition.
+"""The table of a swept or uncertain condition (docs/envelopes.md §5), printed after its nominal condition.
 
 One row per grid point: the swept values, ωn and ζ of the short period and of the Dutch roll, τ of
 the roll mode, the spiral's time to double (or ``stable``), the Level under a graded profile and the

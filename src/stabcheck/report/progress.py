@@ -1,4 +1,4 @@
-"""The progress bar of a long envelope run (SPEC section 5): rich, on stderr, only on a terminal.
+"""The progress bar of a long envelope run (docs/envelopes.md §5): rich, on stderr, only on a terminal.
 
 Shown when the stream is a terminal and the run has at least LONG_RUN conditions (about a second
 of work); never otherwise, so a CI log or a pipe never sees it. Implements envelope.run.Progress.

@@ -1,4 +1,4 @@
-"""Findings to the terminal table (SPEC section 4.3), rendered with rich.
+"""Findings to the terminal table (docs/output.md §4.3), rendered with rich.
 
 Readable in 80 columns and in a CI log: no colour when stdout is not a
 terminal or NO_COLOR is set; user text is never read as markup.

@@ -46,8 +46,8 @@ __all__ = ["REGISTRY", "RULES", "Check", "Grading", "GradingStack", "Rule", "eva
 
 
 def evaluate_rules(inputs, config: _config.Config, grading: GradingStack) -> list:
-    """Every rule of ``config`` on N conditions (physics.rule_inputs.RuleInputs), then the safety post-check of SPEC
-    section 1.6 (rules/safety.py): one rules.base.Verdicts per rule, in the configuration's order."""
+    """Every rule of ``config`` on N conditions (physics.rule_inputs.RuleInputs), then the safety post-check of
+    docs/physics.md §1.6 (rules/safety.py): one rules.base.Verdicts per rule, in the configuration's order."""
     verdicts = [
         REGISTRY[rule_id].evaluate_stack(inputs, REGISTRY[rule_id], options, grading)
         for rule_id, options in config.rules.items()
@@ -65,7 +65,7 @@ def run_profile(analysis, config: _config.Config | None = None, grading: Grading
 
     ``config`` (stabcheck.config) gives the rules to run and their options, limits
     included; ``grading`` the Class, Category and required Level of the graded rules. The safety
-    post-check of SPEC section 1.6 (rules/safety.py) runs last: no divergent root passes unseen.
+    post-check of docs/physics.md §1.6 (rules/safety.py) runs last: no divergent root passes unseen.
     A stack of one for evaluate_rules.
     """
     from stabcheck.physics.rule_inputs import RuleInputs

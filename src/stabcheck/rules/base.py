@@ -73,7 +73,7 @@ class Check:
     ``passed`` is None when the rule was not evaluated (its motion is absent from
     the file); ``value`` and ``limit`` are in ``unit``; ``message`` shows both;
     ``margin`` is the signed distance from the boundary in ``margin_unit``, positive
-    when passing (SPEC section 6); ``level`` the MIL-F-8785C Level of a graded rule;
+    when passing (docs/rules.md §6); ``level`` the MIL-F-8785C Level of a graded rule;
     ``details`` (name, value) pairs of inputs the rule derived, each a key of the JSON check
     (e.g. ("n_alpha_source", "Zw")).
     """
@@ -245,7 +245,7 @@ def select(mask, a: dict, b: dict) -> dict:
 
 def find_mode(inputs, rule: Rule, limit=np.nan) -> tuple[Verdicts, np.ndarray, dict, np.ndarray]:
     """The rows where the rule can judge its mode, the judged mode's characteristics, and whether it is the
-    coupled roll-spiral pair (SPEC 1.6: the roll and spiral rules judge the pair when the two have joined).
+    coupled roll-spiral pair (docs/physics.md §1.6: the roll and spiral rules judge the pair when the two have joined).
 
     Returns (verdicts with the shared cases filled: a motion absent gives ``passed`` NOT_EVALUATED, a mode
     not identified or ambiguous a failing row; ok (N,) bool; chars; coupled (N,) bool).
@@ -271,7 +271,7 @@ def stability_margin(inputs, rule: Rule, chars: dict, coupled) -> tuple[np.ndarr
     """The largest Re(lambda) [1/s] of the judged mode, or of the third oscillatory mode that took one of its
     roots when that one is larger; and the message suffix code: 0 none, 1 roll-spiral pair, 2 third mode.
 
-    A divergent third oscillatory pair fails phugoid-stable and short-period-stable (SPEC section 1.6).
+    A divergent third oscillatory pair fails phugoid-stable and short-period-stable (docs/physics.md §1.6).
     """
     sigma = chars["sigma"]
     suffix = np.where(coupled, 1, 0)

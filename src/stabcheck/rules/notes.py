@@ -1,10 +1,10 @@
-"""Profile ``notes``: the eight rules of the lecture notes (SPEC section 3), as declarations.
+"""Profile ``notes``: the eight rules of the lecture notes (docs/rules.md §3), as declarations.
 
 Each rule is one ``Rule`` over one of four shared tests; its limit is the
 ``limit`` option of ``data/profiles.yaml`` (a configuration may change it). To
 add a rule of this kind: one declaration below, its limit in profiles.yaml.
 
-Every evaluated check carries ``margin`` (SPEC section 6): a signed distance from
+Every evaluated check carries ``margin`` (docs/rules.md §6): a signed distance from
 the boundary, positive when passing, in ``margin_unit``.
 
 Sources, lecture notes:
@@ -47,7 +47,7 @@ def _pass(ok, test) -> np.ndarray:
 def real_part(strict: bool):
     """The mode's largest Re(lambda) [1/s] against the limit: ``strict`` needs < (a neutral mode fails), else <=.
 
-    Margin: limit - max Re(lambda) [1/s] (SPEC section 6, -max Re lambda for the limit 0).
+    Margin: limit - max Re(lambda) [1/s] (docs/rules.md §6, -max Re lambda for the limit 0).
     """
 
     def evaluate(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
@@ -80,7 +80,7 @@ def real_part(strict: bool):
 def damped_period(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
     """Damped period >= limit [s]; a non-oscillatory mode passes (noted) unless divergent.
 
-    Margin: 2 pi / limit - omega_d [rad/s], omega_d = 0 for real roots (SPEC section 6).
+    Margin: 2 pi / limit - omega_d [rad/s], omega_d = 0 for real roots (docs/rules.md §6).
     """
     limit = float(options["limit"])
     v, ok, chars, _ = find_mode(inputs, rule, limit)
@@ -107,7 +107,7 @@ def damped_period(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
         case=NOT_OSCILLATORY,
         margin_unit="rad/s",
     )
-    # A divergence never passes: the margin is the divergence rate, negative (SPEC section 1.6).
+    # A divergence never passes: the margin is the divergence rate, negative (docs/physics.md §1.6).
     v.set(divergent, passed=FAIL, limit=limit, margin=-sigma, case=DIVERGENT, margin_unit="1/s")
     v.extra["sigma"] = sigma
     return v
@@ -155,7 +155,7 @@ def roll_damping_message(v: Verdicts, i: int, analysis, options: dict, grading=N
 def time_to_double(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
     """Stable or neutral, or time to double T2 = ln 2 / lambda >= limit [s].
 
-    Margin: ln 2 / limit - lambda [1/s] (SPEC section 6).
+    Margin: ln 2 / limit - lambda [1/s] (docs/rules.md §6).
     """
     limit = float(options["limit"])
     v, ok, chars, coupled = find_mode(inputs, rule, limit)
@@ -177,7 +177,7 @@ def time_to_double(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
 
 
 def time_to_double_message(v: Verdicts, i: int, analysis, options: dict, grading=None) -> str:
-    coupled = bool(v.extra["coupled"][i])  # the roll and spiral have joined: judged on the pair (SPEC section 1.6)
+    coupled = bool(v.extra["coupled"][i])  # the roll and spiral have joined: judged on the pair (docs/physics.md §1.6)
     sigma = float(v.extra["sigma"][i])
     if v.case[i] == NO_DOUBLE:
         what = f"{LABEL[ROLL_SPIRAL]} oscillation" if coupled else LABEL[SPIRAL]

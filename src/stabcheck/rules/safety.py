@@ -1,4 +1,4 @@
-"""The safety property of SPEC section 1.6, as a post-check on every rule's verdicts, for every profile.
+"""The safety property of docs/physics.md §1.6, as a post-check on every rule's verdicts, for every profile.
 
 No motion with a root of Re(lambda) > 0 passes every rule of that motion, whatever the
 naming (a divergence judged and allowed by a time-to-double rule excepted); a directionally
@@ -26,7 +26,8 @@ from stabcheck.vocabulary import (
     WORSE_THAN_3,
 )
 
-# Safety (SPEC 1.6): the modes whose failing checks cover a root of a mode, and the rules that judge its stability.
+# Safety (docs/physics.md §1.6): the modes whose failing checks cover a root of a mode, and the rules that judge its
+# stability.
 COVERING = {
     PHUGOID: (PHUGOID,),
     SHORT_PERIOD: (SHORT_PERIOD,),
@@ -95,7 +96,7 @@ class DirectionalWhy:
 
 
 def enforce_safety(inputs, verdicts: list) -> list:
-    """The safety property of SPEC 1.6 on the verdicts of N conditions (changed in place, and returned).
+    """The safety property of docs/physics.md §1.6 on the verdicts of N conditions (changed in place, and returned).
 
     Each root with Re(lambda) > 0 must be covered by a failing check of a mode that
     holds it (a divergent third oscillatory pair by the phugoid or short-period
@@ -103,7 +104,7 @@ def enforce_safety(inputs, verdicts: list) -> list:
     unidentified root by any failing check of its motion). When none covers it,
     the stability rule of its mode (or the first check of its motion) fails with
     the root in the message. The exception: a divergence that a passing
-    time-to-double rule has judged and allowed (the spiral, SPEC 1.6; the
+    time-to-double rule has judged and allowed (the spiral, docs/physics.md §1.6; the
     MIL-F-8785C phugoid at Level 3). Also, a directionally unstable aircraft
     (stability-axis Nv < 0 with a divergent lateral root) never passes the
     Dutch-roll divergence rules.

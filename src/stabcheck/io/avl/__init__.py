@@ -1,4 +1,4 @@
-"""AVL's files (SPEC section 8): the ``ST`` command's stability derivatives and the ``.mass`` file.
+"""AVL's files (docs/file-format.md §8): the ``ST`` command's stability derivatives and the ``.mass`` file.
 
 The readers are in ``st`` (read_st -> StFile) and ``mass`` (read_mass -> MassFile); both raise
 ``AvlError`` (``text``) with every Problem of the file. The names are importable from here.

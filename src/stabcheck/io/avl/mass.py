@@ -1,4 +1,4 @@
-"""AVL's ``.mass`` file (SPEC section 8): the total mass, c.g. and inertias of its items, in SI.
+"""AVL's ``.mass`` file (docs/file-format.md §8): the total mass, c.g. and inertias of its items, in SI.
 
 Pure parsing on text: no file access, no YAML. Every error is a ``Problem`` that names the file and its
 1-based line; ``AvlError`` carries all of them, so a user fixes a file in one pass.
@@ -208,7 +208,7 @@ def inertia_in_stability_axes(A: float, C: float, E: float, alpha: float) -> tup
     """Body-axis Ixx, Izz, Ixz [mass length^2] at incidence ``alpha`` [deg] to stability axes.
 
     [[A -E], [-E C]]_s = R [[A -E], [-E C]]_b R^T with R = [[cos a, sin a], [-sin a, cos a]]
-    (SPEC section 1.4; Etkin & Reid 1996, section 4.10):
+    (docs/physics.md §1.4; Etkin & Reid 1996, section 4.10):
     A_s = A cos^2 a - 2 E sin a cos a + C sin^2 a, C_s = A sin^2 a + 2 E sin a cos a + C cos^2 a,
     E_s = E cos 2a - (C - A) sin 2a / 2.
     """

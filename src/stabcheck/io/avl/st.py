@@ -1,4 +1,4 @@
-"""AVL's ``ST`` output (SPEC section 8): the stability derivatives of one run case, read from a ``.st`` file.
+"""AVL's ``ST`` output (docs/file-format.md §8): the stability derivatives of one run case, read from a ``.st`` file.
 
 Pure parsing on text: no file access, no YAML. Every error is a ``Problem`` that names the file and its
 1-based line; ``AvlError`` carries all of them, so a user fixes a file in one pass.
@@ -17,7 +17,7 @@ from stabcheck.io.avl.text import AvlError, parse_number
 from stabcheck.io.problems import Problem
 from stabcheck.records import field, record
 
-# AVL's stability-axis derivative -> stabcheck's ``coefficients`` key (SPEC section 2.1).
+# AVL's stability-axis derivative -> stabcheck's ``coefficients`` key (docs/file-format.md §2.1).
 # AVL's rates are p' b/2V, q' c/2V, r' b/2V and its Cl', Cn' are stability-axis moments,
 # the normalisation and axes of section 2.1, so the numbers are taken as they stand.
 COEFFICIENT_NAMES = {

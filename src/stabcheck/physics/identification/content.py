@@ -11,7 +11,7 @@ against the roll root is scored.
 
 physics.identification.identify scores with these: c_i (how far a root's content lies outside its mode's window,
 ``CONTENT_WINDOWS``) and o_k (how far two modes' contents are in the wrong order, ``CONTENT_ORDER``,
-from the least and greatest content over each subset of the roots). SPEC section 1.6.
+from the least and greatest content over each subset of the roots). docs/physics.md §1.6.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Name the exact roots: which eigenvalue belongs to which mode (SPEC section 1.6).
+"""Name the exact roots: which eigenvalue belongs to which mode (docs/physics.md §1.6).
 
 Every root is assigned to exactly one mode or reported as unidentified, never
 silently mislabelled. The method is a scored assignment, written on stacks of
@@ -11,7 +11,7 @@ N conditions at once (arrays, no loop over conditions):
    mode is that mode; on a phugoid and a short-period slot it is the third
    oscillatory mode; on the roll and the spiral slot the roll-spiral
    oscillation. Any other split of a pair (e.g. Dutch roll and roll) is
-   physically impossible: the only veto. So every pattern of SPEC 1.6 (split
+   physically impossible: the only veto. So every pattern of docs/physics.md §1.6 (split
    phugoid, overdamped short period, third oscillatory, overdamped or divergent
    Dutch roll, roll-spiral pair, near-repeated roots) is a reading.
 2. Cost of a reading (dimensionless, smaller is better)::
@@ -200,7 +200,7 @@ def _reading_costs(
 
 
 def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssignment:
-    """Name the roots of N conditions of one motion at once (SPEC 1.6).
+    """Name the roots of N conditions of one motion at once (docs/physics.md §1.6).
 
     motion: LONGITUDINAL or LATERAL; roots (N, 4) [1/s]; vectors (N, 4, 4)
     eigenvectors as columns of the *scaled* state (u/V, alpha, q c/2V, theta)

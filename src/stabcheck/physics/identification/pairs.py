@@ -1,4 +1,4 @@
-"""Conjugate pairs among a motion's roots (SPEC section 1.6: conjugates are kept together when naming).
+"""Conjugate pairs among a motion's roots (docs/physics.md §1.6: conjugates are kept together when naming).
 
 A root is real when |Im| <= REAL_TOLERANCE |lambda| (physics.characteristics); two roots are a pair when
 each is the other's nearest conjugate. On (N, 4) arrays; ``split_roots`` gives the pairs of one motion.

@@ -1,4 +1,4 @@
-"""The readings of a motion's roots, and what depends on their pairing pattern alone (SPEC section 1.6).
+"""The readings of a motion's roots, and what depends on their pairing pattern alone (docs/physics.md §1.6).
 
 A reading sends root i to slot PERMUTATIONS[r, i] (24 readings); the slots are mode_codes.SLOTS. A
 conjugate pair on two slots of one mode is that mode, on a phugoid and a short-period slot the third

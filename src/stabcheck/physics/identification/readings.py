@@ -4,7 +4,7 @@
 per mode, each mode's identification word, the sentence that explains it, and, when two readings fit
 about equally and judge a mode differently, both readings in words. ``identify_longitudinal`` and
 ``identify_lateral`` name the roots of one condition (a stack of one for identify_stack), the interface
-physics.analysis uses. SPEC section 1.6.
+physics.analysis uses. docs/physics.md §1.6.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The identification word of each mode of a reading (SPEC sections 1.6 and 4.2), on stacks.
+"""The identification word of each mode of a reading (docs/physics.md §1.6 and docs/output.md §4.2), on stacks.
 
 normal; split (the phugoid as two real roots); overdamped (short period or Dutch roll as two real
 roots); divergent (a Dutch roll of two real roots, one unstable); third-oscillatory and roll-spiral (a

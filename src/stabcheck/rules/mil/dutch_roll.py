@@ -22,7 +22,7 @@ GA (zeta_d >= 0.4; stabcheck knows Categories, not flight phases; set
 with approval). An overdamped Dutch roll (two real roots) is judged on
 omega_n = (l1 l2)^(1/2), zeta = -(l1 + l2) / (2 omega_n).
 
-Margin (SPEC section 6), toward the required Level r, dimensionless:
+Margin (docs/rules.md §6), toward the required Level r, dimensionless:
 min(zeta_d - zeta_d,req(r), (omega_nd - omega_nd,min(r)) / omega_nd,min(r)),
 zeta_d,req the governing minimum above (the frequency floor as a relative
 shortfall, so both parts read in one unit); a divergent Dutch roll (no

@@ -12,7 +12,7 @@ double >= 6 s at Level 3 (option ``aperiodic-min-time-to-double``). When a third
 oscillatory mode has taken one phugoid root, the phugoid's remaining real root is
 judged by §3.2.1.1 and the third pair by §3.2.1.2, and the worse Level counts.
 
-Margin (SPEC section 6), toward the required Level r: with an oscillatory
+Margin (docs/rules.md §6), toward the required Level r: with an oscillatory
 phugoid (or two stable real roots) zeta_p - zeta_min(r) [-] for r = 1, 2 and
 ln 2 / T2min - sigma [1/s] for r = 3; with an aperiodic divergence -sigma
 [1/s] for r = 1, 2 and ln 2 / T2min,aperiodic - sigma [1/s] for r = 3; with a

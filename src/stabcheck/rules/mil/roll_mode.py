@@ -13,7 +13,7 @@ An unstable or neutral roll mode (lambda >= 0) is worse than Level 3. When the
 roll and spiral roots form a coupled oscillation, Table VII does not apply and
 mil-roll-spiral (§3.3.1.4) judges the mode.
 
-Margin (SPEC section 6): tau_R,max(r) - tau_R [s] for the required Level r; a
+Margin (docs/rules.md §6): tau_R,max(r) - tau_R [s] for the required Level r; a
 roll mode that does not converge: -lambda [1/s] (zero or negative); none when
 the coupled oscillation is judged by mil-roll-spiral.
 """

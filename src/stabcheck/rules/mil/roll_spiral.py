@@ -11,7 +11,7 @@ With no such mode in the identification the requirement is met (Level 1, noted);
 but when the lateral roots were not all named (unidentified, or roll and spiral
 ambiguous) the rule cannot tell and fails.
 
-Margin (SPEC section 6): zeta_RS omega_nRS - minimum(r) [rad/s] for the
+Margin (docs/rules.md §6): zeta_RS omega_nRS - minimum(r) [rad/s] for the
 required Level r; where the oscillation is not permitted, -omega_d [rad/s] (the
 damped frequency: the distance to no oscillation); none where no oscillation
 is present (a note) or the roots could not be told apart.

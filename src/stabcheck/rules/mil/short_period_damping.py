@@ -12,7 +12,7 @@ The Level 3 minimum may be lowered above 20 000 ft with approval (footnote; set
 real roots l1, l2) is judged on zeta = -(l1 + l2) / (2 (l1 l2)^(1/2)) >= 1; a
 divergent one is worse than Level 3.
 
-Margin (SPEC section 6): the distance of zeta_sp to the nearer limit of the
+Margin (docs/rules.md §6): the distance of zeta_sp to the nearer limit of the
 required Level r, min(zeta - zeta_min(r), zeta_max(r) - zeta) [-] (the lower
 limit only where there is no upper one); a divergent short period (no zeta):
 -max Re(lambda) [1/s].

@@ -22,11 +22,11 @@ The 0.096 Category C Level 2 line is the specification's (secondary sources prin
 n/alpha = rho V^2 S CL_alpha / (2 W) [g/rad] (MIL-F-8785C §6.2.5, p. 77, at
 constant speed), with CL_alpha [1/rad] from the coefficients block or the
 condition's ``CLa``; without CLa, n/alpha = -Zw V / (m g) from the stability-axis Zw
-(SPEC section 8: the normal-force slope, which includes CD, since Zw = -rho V S (CLa + CD) / 2);
+(docs/file-format.md §8: the normal-force slope, which includes CD, since Zw = -rho V S (CLa + CD) / 2);
 the check's message and its JSON ``n_alpha_source`` ("CLa" or "Zw") say which was used.
 An overdamped short period is judged on omega_n = (l1 l2)^(1/2).
 
-Margin (SPEC section 6): the distance of omega_sp to the nearer boundary of the
+Margin (docs/rules.md §6): the distance of omega_sp to the nearer boundary of the
 required Level r, min(omega - omega_low(r), omega_high(r) - omega) [rad/s] with
 omega_low = max((CAPmin n/alpha)^(1/2), floor) and omega_high = (CAPmax
 n/alpha)^(1/2) (none at Level 3); when n/alpha is below the Level's minimum,

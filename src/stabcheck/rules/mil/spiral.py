@@ -10,7 +10,7 @@ A stable or neutral spiral (no time to double) is Level 1. The table is by
 Category, the same for every Class (8785B's table by Class is not used). When the
 roll and spiral roots form a coupled oscillation, mil-roll-spiral judges the mode.
 
-Margin (SPEC section 6): ln 2 / T2min(r) - lambda_spiral [1/s] for the
+Margin (docs/rules.md §6): ln 2 / T2min(r) - lambda_spiral [1/s] for the
 required Level r (positive for a stable spiral); none when the coupled
 oscillation is judged by mil-roll-spiral.
 """

@@ -200,5 +200,5 @@ def analyse(condition: FlightCondition) -> ConditionAnalysis:
     """
     sa = stack.analyse_stack(stack.ConditionStack.from_conditions([condition]))
     if 0 in sa.errors:
-        raise np.linalg.LinAlgError(sa.errors[0])
+        raise np.linalg.LinAlgError(sa.errors[0].detail)  # LAPACK's own words, as numpy raised them
     return sa.view(0)

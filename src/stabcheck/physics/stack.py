@@ -182,9 +182,9 @@ class StackAnalysis:
     nondimensional: dict
     stability: dict
     motions: dict
-    error: np.ndarray
-    errors: dict = field(default_factory=dict)
-    non_finite: dict = field(default_factory=dict)
+    error: np.ndarray  # (N,) bool: the row has a failure (``failure(i)`` says which), not a failing check
+    errors: dict = field(default_factory=dict)  # row -> physics.failure.Failure: its equations cannot be solved
+    non_finite: dict = field(default_factory=dict)  # row -> the name of its first non-finite result
 
     @property
     def n(self) -> int:

@@ -233,6 +233,7 @@ def test_a_failure_is_a_value_with_one_sentence_per_kind():
     assert str(Failure(SINGULAR, "Singular matrix")) == "the equations cannot be solved (Singular matrix)"
     assert str(Failure(NOT_FINITE, "an eigenvalue")).startswith("an eigenvalue is not a finite number")
     assert "singular" not in Failure(NOT_FINITE, "t_star").hint
+    assert Failure(SINGULAR, "Singular matrix").hint.startswith(": the mass matrix of the equations is singular")
     with pytest.raises(ValueError, match="unknown failure kind"):
         Failure("overflow", "t_star")
 

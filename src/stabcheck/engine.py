@@ -156,7 +156,7 @@ def missing_inputs(aircraft: Aircraft, config: Config, aircraft_class=None, cate
 
 def _not_analysed(path: str, condition, failure: Failure) -> InputError:
     """The input error of a file condition whose analysis failed (physics.failure): what happened, and the hint."""
-    message = f"condition {condition.name!r}: {failure} ({failure.hint})"
+    message = f"condition {condition.name!r}: {failure}{failure.hint}"
     return InputError(path, [Problem(message, (), condition.line, None)])
 
 

@@ -2,7 +2,8 @@
 
 A failure is not a check that fails (a verdict, rules.base.FAIL) nor an input error (io: exit 2 with file,
 line and key); it is a condition whose analysis produced nothing to judge. ``str(failure)`` is the sentence the
-reports print; ``hint`` says what to look at in the file (engine's input error adds it).
+reports print; ``hint`` says what to look at in the file (a file condition's input error is the sentence,
+then the hint).
 """
 
 from __future__ import annotations
@@ -19,11 +20,12 @@ _SENTENCE = {
     NO_CONVERGENCE: "the equations cannot be solved ({detail})",
     NOT_FINITE: "{detail} is not a finite number; the numbers overflow in the analysis",
 }
+# What a file's input error adds after the sentence (engine), with its own leading punctuation.
 _HINT = {
-    SINGULAR: "the mass matrix of the equations is singular: check the acceleration derivatives "
-    "(the keys ending in dot) against the mass and inertias, and the file's units",
-    NO_CONVERGENCE: "check the derivatives' magnitudes and the file's units",
-    NOT_FINITE: "check their magnitudes and the file's units",
+    SINGULAR: ": the mass matrix of the equations is singular; check the acceleration derivatives (the keys "
+    "ending in dot) against the mass and the inertias, and the file's units",
+    NO_CONVERGENCE: " (check the derivatives' magnitudes and the file's units)",
+    NOT_FINITE: " (check their magnitudes and the file's units)",
 }
 
 

@@ -1,8 +1,8 @@
 """A sweep kept as arrays (envelope.columns.GridColumns) reports what the point-by-point run reports.
 
-The reference is the run that builds every grid point through the loader and checks it as its own
-condition (envelope.run with ``build_points`` unavailable: the path an AVL-linked condition takes),
-so neither the array builder nor the column writers take part in it. Compared: every PointResult
+The reference builds every grid point as its own FlightCondition (envelope.points.point_condition), checks
+them with engine.check_conditions and keeps each as a PointResult, so neither the array stack nor the column
+writers take part in it. Compared: every PointResult
 (names, modes, checks with messages, Levels, problems), the envelope's verdict, failed points, rules
 and worst points, and the CSV and JSON reports character for character, under both profiles, with
 grid points that are not valid flight conditions and chunk boundaries inside the grid.
@@ -21,6 +21,10 @@ from stabcheck import engine
 from stabcheck.config import load_config
 from stabcheck.envelope import run
 from stabcheck.envelope.columns import GridColumns
+from stabcheck.envelope.grid import point_name
+from stabcheck.envelope.points import point_condition
+from stabcheck.envelope.results import PointList, PointMode, PointResult
+from stabcheck.io.aircraft_file import InputError
 from stabcheck.report import RenderOptions, csv_report, render
 from stabcheck.report.json_text import dumps
 from stabcheck.text_safety import json_safe
@@ -49,11 +53,35 @@ conditions:
 """
 
 
+def _point_by_point(condition, names, rows, config, grading, options) -> PointList:
+    """The grid points ``rows`` one FlightCondition each, checked by engine.check_conditions, as PointResults."""
+    built = []
+    for row in rows:
+        try:
+            built.append(point_condition(condition, names, row))
+        except InputError as exc:
+            built.append("; ".join(p.message for p in exc.problems))
+    results = iter(engine.check_conditions([c for c in built if not isinstance(c, str)], config, grading))
+    records = []
+    for row, point in zip(rows, built, strict=True):
+        name, values = point_name(condition.name, names, row), {n: float(v) for n, v in zip(names, row, strict=True)}
+        if isinstance(point, str):
+            records.append(PointResult(name, values, problem=point, min_probability=options.min_probability))
+            continue
+        result = next(results)
+        assert result.failure is None
+        modes = {n: PointMode(m.exact, m.identification) for n, m in result.modes.items()}
+        records.append(
+            PointResult(name, values, modes, result.checks, result.level, min_probability=options.min_probability)
+        )
+    return PointList(records)
+
+
 def _check(tmp_path, monkeypatch, profile: str, columns: bool, chunk: int | None = None):
     path = tmp_path / "sweep.yaml"
     path.write_text(TEXT)
     if not columns:
-        monkeypatch.setattr(run, "build_points", lambda *args: None)
+        monkeypatch.setattr(run, "_grid_columns", _point_by_point)
     if chunk is not None:
         monkeypatch.setattr(run, "CHUNK", chunk)
     config = load_config([str(path)], None, profile)

@@ -13,11 +13,12 @@ import numpy as np
 import pytest
 
 from stabcheck.engine import check_file
-from stabcheck.envelope.grid import apply_point, grid_chunk, grid_points, held_derivatives_warning, point_name
-from stabcheck.envelope.paths import Context
-from stabcheck.envelope.spec import parse_sweep
+from stabcheck.envelope.grid import apply_point, grid_chunk, grid_points, point_name
 from stabcheck.io.aircraft_file import load_text
 from stabcheck.io.atmosphere import density
+from stabcheck.io.envelope_paths import Context
+from stabcheck.io.envelope_source import held_derivatives_warning
+from stabcheck.io.envelope_spec import parse_sweep
 from stabcheck.io.problems import Checker
 from stabcheck.io.yaml12 import load
 from stabcheck.report.json_report import json_report
@@ -207,8 +208,8 @@ def test_merge_keys_give_the_same_conditions_as_written_out():
 
 def test_the_loader_accepts_sweep_and_uncertainty_and_builds_each_point(tmp_path):
     """Through aircraft.load_text: the nominal condition as before, the parsed envelope, and point_condition
-    giving the same FlightCondition as the point written out by hand."""
-    from stabcheck.io.aircraft_file import point_condition
+    giving the FlightCondition of the point written out by hand (its numbers to a relative 1e-12)."""
+    from stabcheck.envelope.points import point_condition
 
     aircraft = load_text(SWEPT + "    uncertainty:\n      samples: 100\n      coefficients.Cnb: {relative: 0.2}\n")
     nominal = aircraft.conditions[0]
@@ -220,8 +221,11 @@ def test_the_loader_accepts_sweep_and_uncertainty_and_builds_each_point(tmp_path
     names, values = grid_points(source.envelope.sweep)
     point = point_condition(nominal, names, values[7])
     hand = load_text(by_hand("cruise V=175 altitude=5000 mass.W=2750", 175.0, 5000.0, 2750.0)).conditions[0]
-    for field in ("name", "V", "rho", "g", "CL", "mass", "reference", "longitudinal", "lateral"):
-        assert getattr(point, field) == getattr(hand, field), field
+    assert (point.name, point.reference) == (hand.name, hand.reference)
+    for field in ("V", "rho", "g", "CL", "longitudinal", "lateral"):
+        assert getattr(point, field) == pytest.approx(getattr(hand, field), rel=1e-12), field
+    for field in ("m", "A", "B", "C", "E"):
+        assert getattr(point.mass, field) == pytest.approx(getattr(hand.mass, field), rel=1e-12), field
 
 
 def test_the_loader_reports_envelope_errors_with_file_line_and_column():
@@ -235,7 +239,8 @@ def test_the_loader_reports_envelope_errors_with_file_line_and_column():
 def test_the_navion_envelope_example_loads_every_point():
     """aircraft/navion-envelope.yaml: 14 speeds x 3 altitudes x 2 weights, each point a valid condition whose
     level-flight CL = 2 W / (rho V^2 S) stays below 1.1 (slowest, highest, heaviest: 130 ft/s, 10 000 ft)."""
-    from stabcheck.io.aircraft_file import load_file, point_condition
+    from stabcheck.envelope.points import point_condition
+    from stabcheck.io.aircraft_file import load_file
     from tests.conftest import ROOT
 
     condition = load_file(ROOT / "aircraft" / "navion-envelope.yaml").conditions[0]

@@ -10,9 +10,9 @@ import pytest
 
 from stabcheck import records
 from stabcheck.envelope.sampling import BLOCK, distribution_of, draw, draw_chunk, wilson_interval
-from stabcheck.envelope.spec import Parameter, UncertaintySpec
 from stabcheck.io import forms
 from stabcheck.io.aircraft_file import load_text
+from stabcheck.io.envelope_spec import Parameter, UncertaintySpec
 from stabcheck.physics.analysis import analyse
 from stabcheck.rules import run_profile
 

@@ -8,11 +8,11 @@ import math
 import numpy as np
 import pytest
 
-from stabcheck.envelope.paths import Context, nominal_values
 from stabcheck.envelope.sampling import draw
 from stabcheck.envelope.search import POSITIVE_FLOOR, NonFiniteMarginError, search_bounds, worst_case
-from stabcheck.envelope.spec import Parameter, UncertaintySpec
 from stabcheck.io.aircraft_file import load_file
+from stabcheck.io.envelope_paths import Context, nominal_values
+from stabcheck.io.envelope_spec import Parameter, UncertaintySpec
 from tests.conftest import ROOT
 
 

@@ -10,9 +10,9 @@ import math
 
 import pytest
 
-from stabcheck.envelope.paths import Context, nominal_values
-from stabcheck.envelope.spec import MAX_CONDITIONS, Parameter, parse_envelope
 from stabcheck.io.atmosphere import density
+from stabcheck.io.envelope_paths import Context, nominal_values
+from stabcheck.io.envelope_spec import MAX_CONDITIONS, Parameter, parse_envelope
 from stabcheck.io.problems import Checker
 from stabcheck.io.yaml12 import load
 

@@ -139,7 +139,7 @@ ENVELOPE_BAD = {
 
 def test_envelope_keys_match_the_loader():
     defs = schema()["$defs"]
-    from stabcheck.envelope.spec import DISTRIBUTIONS, PARAMETER_KEYS
+    from stabcheck.io.envelope_spec import DISTRIBUTIONS, PARAMETER_KEYS
 
     assert set(defs["uncertain_parameter"]["properties"]) == set(PARAMETER_KEYS)
     assert defs["uncertain_parameter"]["properties"]["distribution"]["enum"] == list(DISTRIBUTIONS)

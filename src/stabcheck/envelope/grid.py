@@ -10,7 +10,7 @@ condition written out by hand. That is what makes every grid point equal to the 
 condition written by hand: coefficients are re-dimensionalised with the point's V and rho,
 the level-flight CL (when the condition writes none) is recomputed from the point's
 weight, V and rho, and dimensional (``derivatives``) and concise derivatives are held as
-written (``held_derivatives_warning``).
+written (io.envelope_source.held_derivatives_warning).
 """
 
 from __future__ import annotations
@@ -19,11 +19,10 @@ import copy
 
 import numpy as np
 
-from stabcheck.envelope.paths import SAME_QUANTITY
-from stabcheck.envelope.spec import SweepSpec
+from stabcheck.io.envelope_paths import SAME_QUANTITY
+from stabcheck.io.envelope_spec import SweepSpec
 
 ENVELOPE_KEYS = ("sweep", "uncertainty")
-_AIR_DATA = ("V", "rho", "altitude")
 
 
 def grid_points(spec: SweepSpec) -> tuple[tuple[str, ...], np.ndarray]:
@@ -72,15 +71,3 @@ def apply_point(condition: dict, names, row, base_name: str | None = None) -> di
     if isinstance(name, str):
         point["name"] = point_name(name, names, row)
     return point
-
-
-def held_derivatives_warning(condition: dict, names) -> str | None:
-    """The once-per-condition warning when V or rho varies and the derivatives are not coefficients."""
-    block = next((b for b in ("derivatives", "concise") if b in condition), None)
-    varied = [n for n in names if n in _AIR_DATA]
-    if block is None or not varied:
-        return None
-    return (
-        f"{', '.join(varied)} varies but the {block} are dimensional: they are held as written at every point "
-        "(write the condition in coefficients to re-dimensionalise them with V and rho)"
-    )

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from typing import Protocol
 
+from stabcheck.io.envelope_spec import MAX_CONDITIONS
 from stabcheck.records import record
 
-MAX_CONDITIONS = 10**8  # grid points x samples, per condition and per run (SPEC section 5)
 DEFAULT_MIN_PROBABILITY = 0.95
 
 

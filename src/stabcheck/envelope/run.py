@@ -5,8 +5,8 @@ FlightCondition per point; a point that is not valid keeps the loader's problem 
 checked with engine.check_chunks and kept as arrays (envelope.columns.GridColumns: a point's record, its
 modes and checks with their messages, is built when a report reads it); Monte Carlo samples and the
 worst-case search go through engine.evaluate_stack, arrays only: a pass count, an evaluated count and a
-margin per rule, no Python object per sample. A condition whose numbers come from AVL files is built
-point by point (``_check_batch`` over engine.check_conditions).
+margin per rule, no Python object per sample. A condition whose numbers come from AVL files is built the
+same way (its AVL files were read once, by the loader).
 
 Work is chunked: grid points CHUNK at a time; at each grid point the samples CHUNK at a time, keeping
 only counts (passes and evaluations per rule, all-pass, redraws) and the KEEP worst samples per rule,
@@ -16,13 +16,11 @@ so memory does not grow with the number of samples. The worst samples seed the w
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from stabcheck import engine
 from stabcheck.envelope.columns import GridColumns
-from stabcheck.envelope.grid import apply_point, grid_chunk, point_name
+from stabcheck.envelope.grid import apply_point, grid_chunk
 from stabcheck.envelope.options import (  # noqa: F401 (the run's options, importable from here too)
     DEFAULT_MIN_PROBABILITY,
     EnvelopeOptions,
@@ -31,13 +29,11 @@ from stabcheck.envelope.options import (  # noqa: F401 (the run's options, impor
     over_limit,
     run_size,
 )
-from stabcheck.envelope.paths import Context, nominal_values
 from stabcheck.envelope.points import build_points
 from stabcheck.envelope.results import (
     ALL_RULES,
     EnvelopeResult,
     PointList,
-    PointMode,
     PointResult,
     Points,
     Probability,
@@ -45,47 +41,13 @@ from stabcheck.envelope.results import (
 )
 from stabcheck.envelope.sampling import draw_chunk
 from stabcheck.envelope.search import search_bounds, worst_case
-from stabcheck.io.aircraft_file import InputError, point_condition
+from stabcheck.io.envelope_paths import Context, nominal_values
 
 CHUNK = 2048  # conditions per batch
 KEEP = 20  # worst samples kept per rule and grid point (the search's seeds)
 PENALTY = 1.0e6  # the margin the search sees for a failure without a margin (a mode not identified, a bad point)
 SEARCH_ITERATIONS = 30  # differential-evolution generations
 SEARCH_POPULATION = 10  # members per parameter
-
-
-def _check_batch(conditions, config, grading) -> list:
-    """Analyse and check many conditions as stacks (engine.check_conditions): a ConditionResult each, or the
-    reason (str) it could not be evaluated (the equations cannot be solved, or a number overflows), as
-    engine.check_file judges it."""
-    out: list = []
-    for result in engine.check_conditions(conditions, config, grading):
-        failure = result.failure
-        if failure is not None and not failure.startswith("the equations cannot be solved"):
-            failure += "; the numbers overflow in the analysis"
-        out.append(result if failure is None else failure)
-    return out
-
-
-def _build(condition, names, rows, filename: str) -> list:
-    """The FlightCondition of each row, or the InputError's first problem (str) for a row that is not valid."""
-    out: list = []
-    for row in rows:
-        try:
-            out.append(point_condition(condition, names, row, filename))
-        except InputError as exc:
-            out.append("; ".join(p.message for p in exc.problems))
-    return out
-
-
-def _evaluate(condition, names, rows, filename, config, grading, progress) -> list:
-    """ConditionResult or problem (str) for each row, through one _check_batch call."""
-    built = _build(condition, names, rows, filename)
-    valid = [c for c in built if not isinstance(c, str)]
-    results = iter(_check_batch(valid, config, grading))
-    if progress is not None:
-        progress.advance(len(rows))
-    return [c if isinstance(c, str) else next(results) for c in built]
 
 
 def evaluate_envelope(filename: str, condition, config, grading, options: EnvelopeOptions | None = None):
@@ -99,25 +61,16 @@ def evaluate_envelope(filename: str, condition, config, grading, options: Envelo
     parts: list = []
     for start in range(0, size, CHUNK):
         rows = grid_chunk(sweep, start, CHUNK) if sweep else np.zeros((1, 0))
-        columns = _grid_columns(condition, swept, rows, filename, config, grading, options)
-        if columns is not None and uncertainty is None:
+        columns = _grid_columns(condition, swept, rows, config, grading, options)
+        if uncertainty is None:
             parts.append(columns)
             continue
-        if columns is not None:
-            records = [columns.point(i) for i in range(len(columns))]
-        else:
-            results = _evaluate(condition, swept, rows, filename, config, grading, options.progress)
-            records = [
-                _point(condition.name, swept, row, result, options.min_probability)
-                for row, result in zip(rows, results, strict=True)
-            ]
-        if uncertainty is not None:
-            records = [
-                _uncertain(filename, condition, row, record, config, grading, options)
-                if record.problem is None
-                else record
-                for row, record in zip(rows, records, strict=True)
-            ]
+        records = [
+            _uncertain(condition, row, columns.point(i), config, grading, options)
+            if columns.point(i).problem is None
+            else columns.point(i)
+            for i, row in enumerate(rows)
+        ]
         parts.append(PointList(records))
     parameters = uncertainty.names if uncertainty else ()
     return EnvelopeResult(
@@ -132,22 +85,10 @@ def evaluate_envelope(filename: str, condition, config, grading, options: Envelo
     )
 
 
-def _point(base: str, names, row, result, min_probability: float) -> PointResult:
-    values = {n: float(v) for n, v in zip(names, row, strict=True)}
-    name = point_name(base, names, row)
-    if isinstance(result, str):
-        return PointResult(name, values, problem=result, min_probability=min_probability)
-    modes = {n: PointMode(m.exact, m.identification) for n, m in result.modes.items()}
-    return PointResult(name, values, modes, result.checks, result.level, min_probability=min_probability)
-
-
-def _grid_columns(condition, names, rows, filename, config, grading, options: EnvelopeOptions) -> GridColumns | None:
+def _grid_columns(condition, names, rows, config, grading, options: EnvelopeOptions) -> GridColumns:
     """The grid points ``rows`` (at the paths ``names``) as envelope.columns.GridColumns: built as one stack
-    (envelope.points) and checked by engine.check_chunks in one chunk; None when the condition cannot be built
-    from arrays."""
-    built = build_points(condition, names, rows, filename)
-    if built is None:
-        return None
+    (envelope.points) and checked by engine.check_chunks in one chunk."""
+    built = build_points(condition, names, rows)
     index = np.flatnonzero(built.valid)
     checked = None
     if len(index):
@@ -157,13 +98,11 @@ def _grid_columns(condition, names, rows, filename, config, grading, options: En
     return GridColumns(condition.name, names, rows, built.problems, checked, index, options.min_probability)
 
 
-def _stack_arrays(condition, names, rows, filename, config, grading, rules, progress):
+def _stack_arrays(condition, names, rows, config, grading, rules, progress):
     """(bad (R,), passed (R, len(rules)) int8, margin (R, len(rules)), all_pass (R,)) of the rows, through
-    envelope.points and engine.evaluate_stack (arrays only); None when the condition cannot be built from
-    arrays. ``bad``: the row is not a valid condition or its analysis failed; ``all_pass``: no rule failed."""
-    built = build_points(condition, names, rows, filename)
-    if built is None:
-        return None
+    envelope.points and engine.evaluate_stack (arrays only). ``bad``: the row is not a valid condition or its
+    analysis failed; ``all_pass``: no rule failed."""
+    built = build_points(condition, names, rows)
     r = len(rows)
     bad = ~built.valid
     passed = np.full((r, len(rules)), -1, np.int8)
@@ -193,26 +132,7 @@ def _margin_arrays(bad, passed, margin) -> np.ndarray:
     return out
 
 
-def _margins(results, rules) -> np.ndarray:
-    """(n, len(rules)) margins as the search sees them: a failure without a margin (or a sample that could not be
-    evaluated) is -PENALTY, a rule not evaluated or without a margin is +inf (never a seed)."""
-    out = np.full((len(results), len(rules)), np.inf)
-    for i, result in enumerate(results):
-        if isinstance(result, str):
-            out[i] = -PENALTY
-            continue
-        for check in result.checks:
-            j = rules.get(check.rule)
-            if j is None or check.passed is None:
-                continue
-            if check.margin is not None and math.isfinite(check.margin):
-                out[i, j] = check.margin
-            elif check.passed is False:
-                out[i, j] = -PENALTY
-    return out
-
-
-def _uncertain(filename, condition, row, point: PointResult, config, grading, options) -> PointResult:
+def _uncertain(condition, row, point: PointResult, config, grading, options) -> PointResult:
     """Monte Carlo at one grid point in chunks (counts and the KEEP worst samples per rule), then the search."""
     source = condition.envelope
     sweep, spec = source.envelope.sweep, source.envelope.uncertainty
@@ -229,40 +149,19 @@ def _uncertain(filename, condition, row, point: PointResult, config, grading, op
         x = np.column_stack([drawn[n] for n in spec.names])
         rows = np.column_stack([np.broadcast_to(row, (len(x), len(row))), x])
         redrawn += redraws
-        arrays = _stack_arrays(condition, names, rows, filename, config, grading, rules, options.progress)
-        if arrays is not None:
-            bad, passed, margin, ok = arrays
-            good = ~bad[:, None]
-            evaluated += int(bad.sum()) + np.count_nonzero(good & (passed != -1), axis=0)
-            passes += np.count_nonzero(good & (passed == 1), axis=0)
-            all_pass += int(ok.sum())
-            keep_m, keep_x = np.vstack([keep_m, _margin_arrays(bad, passed, margin)]), np.vstack([keep_x, x])
-            keep = np.unique(np.argsort(keep_m, axis=0, kind="stable")[:KEEP].ravel())
-            keep_m, keep_x = keep_m[keep], keep_x[keep]
-            continue
-        results = _evaluate(condition, names, rows, filename, config, grading, options.progress)
-        for result in results:
-            if isinstance(result, str):
-                evaluated += 1
-                continue
-            ok = True
-            for check in result.checks:
-                j = rules.get(check.rule)
-                if j is not None and check.passed is not None:
-                    evaluated[j] += 1
-                    passes[j] += bool(check.passed)
-                ok = ok and check.passed is not False
-            all_pass += ok
-        keep_m, keep_x = np.vstack([keep_m, _margins(results, rules)]), np.vstack([keep_x, x])
+        bad, passed, margin, ok = _stack_arrays(condition, names, rows, config, grading, rules, options.progress)
+        good = ~bad[:, None]
+        evaluated += int(bad.sum()) + np.count_nonzero(good & (passed != -1), axis=0)
+        passes += np.count_nonzero(good & (passed == 1), axis=0)
+        all_pass += int(ok.sum())
+        keep_m, keep_x = np.vstack([keep_m, _margin_arrays(bad, passed, margin)]), np.vstack([keep_x, x])
         keep = np.unique(np.argsort(keep_m, axis=0, kind="stable")[:KEEP].ravel())
         keep_m, keep_x = keep_m[keep], keep_x[keep]
     probability = {rule: Probability(int(passes[j]), int(evaluated[j])) for rule, j in rules.items()}
     probability[ALL_RULES] = Probability(int(all_pass), spec.samples)
     worst = {}
     if options.worst_case:
-        worst = _search(
-            filename, condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config, grading, options
-        )
+        worst = _search(condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config, grading, options)
     return PointResult(
         point.name,
         point.values,
@@ -277,11 +176,9 @@ def _uncertain(filename, condition, row, point: PointResult, config, grading, op
     )
 
 
-def _search(
-    filename, condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config, grading, options
-) -> dict:
+def _search(condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config, grading, options) -> dict:
     """Per rule with a margin, the least margin over the uncertainty box (differential evolution seeded with the
-    worst samples), every evaluation through _check_batch, shared between rules by a cache."""
+    worst samples), every evaluation through _stack_arrays, shared between rules by a cache."""
     bounds = search_bounds(spec, nominal)
     cache: dict = {}
 
@@ -289,11 +186,8 @@ def _search(
         todo = [r for r in map(tuple, x) if r not in cache]
         if todo:
             rows = np.column_stack([np.broadcast_to(row, (len(todo), len(row))), np.array(todo)])
-            arrays = _stack_arrays(condition, names, rows, filename, config, grading, rules, options.progress)
-            if arrays is not None:
-                found = _margin_arrays(*arrays[:3])
-            else:
-                found = _margins(_evaluate(condition, names, rows, filename, config, grading, options.progress), rules)
+            arrays = _stack_arrays(condition, names, rows, config, grading, rules, options.progress)
+            found = _margin_arrays(*arrays[:3])
             for key, values in zip(todo, found, strict=True):
                 cache[key] = values
         return np.array([cache[r] for r in map(tuple, x)])

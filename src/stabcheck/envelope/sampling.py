@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from stabcheck.envelope.spec import Parameter, UncertaintySpec
+from stabcheck.io.envelope_spec import Parameter, UncertaintySpec
 
 BLOCK = 8192  # samples per generator block; changing it changes every sample
 

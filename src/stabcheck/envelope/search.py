@@ -14,9 +14,9 @@ from collections.abc import Callable
 
 import numpy as np
 
-from stabcheck.envelope.paths import POSITIVE
 from stabcheck.envelope.sampling import distribution_of
-from stabcheck.envelope.spec import UncertaintySpec
+from stabcheck.io.envelope_paths import POSITIVE
+from stabcheck.io.envelope_spec import UncertaintySpec
 from stabcheck.records import record
 
 SIGMAS = 3.0  # a normal parameter is searched over mean +- 3 sigma

@@ -7,15 +7,14 @@ file's axes and angles in radians.
 
 from __future__ import annotations
 
-import math
 import sys
 from pathlib import Path
 
-from stabcheck.io import atmosphere, avl_links, forms, plausibility
+from stabcheck.io import atmosphere, avl_links, conditions, plausibility
 from stabcheck.io.derivative_block import derivative_block
 from stabcheck.io.problems import Checker, Problem, describe
 from stabcheck.io.safe_files import UnsafeFileError, read_regular_file
-from stabcheck.io.validity import check_inertia, check_needed, physics_defined, written_marks
+from stabcheck.io.validity import check_inertia, check_needed, written_marks
 from stabcheck.io.yaml12 import YamlError, load
 from stabcheck.model import Aircraft, FlightCondition, Mass, Reference
 from stabcheck.vocabulary import (
@@ -33,7 +32,6 @@ from stabcheck.vocabulary import (
 )
 
 MAX_FILE_BYTES = 1_000_000
-GRAVITY = {"SI": 9.80665, "imperial": 32.174}  # standard gravity [m/s^2] and [ft/s^2]
 
 
 class InputError(Exception):
@@ -164,34 +162,137 @@ def _condition(check: Checker, item, index: int, units: str, ref: dict, base_mas
     cond = check.mapping(item, path, CONDITION_KEYS, ("V",))
     if cond is None:
         return None
-    name = check.text(cond["name"], path + ("name",)) if "name" in cond else f"condition {index + 1}"
-    V = check.number(cond["V"], path + ("V",), positive=True) if "V" in cond else None
-    rho = _density(check, cond, path, units)
-    axes = check.text(cond["axes"], path + ("axes",), AXES) if "axes" in cond else "stability"
-    alpha0: float | None = 0.0
-    if axes == "body":
-        if "alpha0" not in cond:
-            check.fail(path + ("axes",), "axes: body needs alpha0, the trim incidence of the body x axis [deg]")
-        else:
-            alpha0 = check.number(cond["alpha0"], path + ("alpha0",), lo=-89.0, hi=89.0)
-    elif "alpha0" in cond:
-        check.fail(path + ("alpha0",), "alpha0 applies only with axes: body (stability axes have alpha0 = 0)")
-    gamma0 = check.number(cond["gamma0"], path + ("gamma0",), lo=-89.0, hi=89.0) if "gamma0" in cond else 0.0
-    g = check.number(cond["g"], path + ("g",), positive=True) if "g" in cond else GRAVITY[units]
+    air = _air_data(check, cond, path, units)
     st = None
     if "avl" in cond:
         from stabcheck.io import avl  # imported only for a file that names AVL files
 
         st = avl_links.linked_file(check, base, cond["avl"], path + ("avl",), avl.read_st)
-    if "avl" in cond and st is None:
-        return None
+        if st is None:
+            return None
     CL = check.number(cond["CL"], path + ("CL",)) if "CL" in cond else (st.CL if st else None)  # AVL's CLtot
     layers: list[tuple[dict, tuple]] = [(base_mass, ("mass",))]
     if "mass" in cond:
         layers.append((_mass_block(check, cond["mass"], path + ("mass",), required=False, base=base), path + ("mass",)))
-    mass, where = avl_links.layered_mass(check, layers, units, st, axes, path)
+    mass, where = avl_links.layered_mass(check, layers, units, st, air["axes"], path)
     if st is not None:
         ref = {**avl_links.reference_of(st, layers, units), **ref}  # the file's reference keys override AVL's
+    block = _block_of(check, cond, path, st, air["axes"])
+    if block is None:
+        return None
+    written = cond.get(block, {})  # the block as written (beside avl: only the keys overriding AVL's)
+    block_values = written if st is None else avl_links.coefficients_of(check, cond, path, st)
+    if block_values is None:  # its problems are recorded
+        return None
+    lon, lat, options = derivative_block(check, block, block_values, path + (block,))
+    category, CLa = _flying_qualities(check, cond, path, block, lon)
+    parsed = None
+    if "sweep" in cond or "uncertainty" in cond:
+        from stabcheck.io.envelope_source import parse_envelope_keys  # imported only for a swept or uncertain one
+
+        parsed = parse_envelope_keys(check, cond, path, units, ref, base_mass)
+    if any(air[k] is None for k in ("V", "density", "alpha0", "gamma0", "g")) or (CL is None and "CL" in cond):
+        return None
+    if any("avl" in layer and layer["avl"] is None for layer, _ in layers):
+        return None  # the .mass file's own problems are reported; no follow-on "mass.B is needed"
+    if not _mass_valid(check, cond, path, mass, where, ref, lon, lat):
+        return None
+    numbers = conditions.Written(
+        units,
+        air["V"],
+        air["density"] if "rho" in cond else None,
+        air["density"] if "altitude" in cond else None,
+        air["g"],
+        CL,
+        air["alpha0"],
+        air["gamma0"],
+        {k: v for k, v in mass.items() if v is not None},
+        where,
+        ref,
+        block,
+        {**(lon or {}), **(lat or {})},
+        bool(options.get("primed")),
+        (lon is not None, lat is not None),
+        None if block == COEFFICIENTS else CLa,
+        path,
+        "g" in cond,
+        "mass" in cond,
+    )
+    resolved = conditions.resolve(numbers)
+    for key_path, message in resolved.problems.get(0, ()):
+        check.fail(key_path, message)
+    if resolved.problems:
+        return None
+    envelope = None
+    if parsed is not None:
+        from stabcheck.io.envelope_source import EnvelopeSource
+
+        envelope = EnvelopeSource(*parsed, cond, index, units, ref, base_mass, numbers)
+    one = conditions.row(resolved)
+    values = {
+        **one,
+        "altitude": cond.get("altitude"),
+        "gamma0": air["gamma0"],
+        "CL": CL,
+        "paths": {
+            **where,
+            "V": path + ("V",),
+            "rho": path + (("rho",) if "rho" in cond else ("altitude",)),
+            "CL": path + ("CL",),
+        },
+    }
+    values["paths"]["altitude"] = values["paths"]["rho"]
+    warnings = plausibility.condition_warnings(path, units, values, block, written, check.document.mark)
+    return FlightCondition(
+        name=air["name"],
+        V=one["V"],
+        rho=one["rho"],
+        g=one["g"],
+        CL=one["CL"],
+        alpha0=one["alpha0"],
+        gamma0=one["gamma0"],
+        axes=air["axes"],
+        mass=Mass(one["m"], one["A"], one["B"], one["C"], one["E"]),
+        reference=Reference(ref["S"], ref.get("c"), ref.get("b")),
+        longitudinal=conditions.derivatives_row(resolved.longitudinal),
+        lateral=conditions.derivatives_row(resolved.lateral),
+        line=check.document.mark(path)[0],
+        CL_given=resolved.CL_given,
+        category=category,
+        CLa=one["CLa"],
+        envelope=envelope,
+        avl=None if st is None else avl_links.summary_of(st, layers),
+        warnings=warnings,
+        marks=written_marks(check, path + (block,), block, written),
+    )
+
+
+def _air_data(check: Checker, cond: dict, path: tuple, units: str) -> dict:
+    """name, V, density (rho or altitude as written), axes, alpha0 and gamma0 [deg], g of a condition (None where
+    not valid)."""
+    air = {
+        "name": check.text(cond["name"], path + ("name",)) if "name" in cond else f"condition {path[1] + 1}",
+        "V": check.number(cond["V"], path + ("V",), positive=True) if "V" in cond else None,
+        "density": _density(check, cond, path, units),
+        "axes": check.text(cond["axes"], path + ("axes",), AXES) if "axes" in cond else "stability",
+        "alpha0": 0.0,
+    }
+    lo, hi = -conditions.MAX_ANGLE_DEG, conditions.MAX_ANGLE_DEG
+    if air["axes"] == "body":
+        if "alpha0" not in cond:
+            check.fail(path + ("axes",), "axes: body needs alpha0, the trim incidence of the body x axis [deg]")
+            air["alpha0"] = None
+        else:
+            air["alpha0"] = check.number(cond["alpha0"], path + ("alpha0",), lo=lo, hi=hi)
+    elif "alpha0" in cond:
+        check.fail(path + ("alpha0",), "alpha0 applies only with axes: body (stability axes have alpha0 = 0)")
+    air["gamma0"] = check.number(cond["gamma0"], path + ("gamma0",), lo=lo, hi=hi) if "gamma0" in cond else 0.0
+    air["g"] = check.number(cond["g"], path + ("g",), positive=True) if "g" in cond else conditions.GRAVITY[units]
+    return air
+
+
+def _block_of(check: Checker, cond: dict, path: tuple, st, axes: str | None) -> str | None:
+    """The condition's derivative block (coefficients beside an AVL .st file), or None after its problem."""
     blocks = [b for b in BLOCKS if b in cond]
     if st is not None:
         if blocks not in ([], [COEFFICIENTS]):
@@ -207,108 +308,20 @@ def _condition(check: Checker, item, index: int, units: str, ref: dict, base_mas
         found = "none" if not blocks else ", ".join(blocks)
         check.fail(path, f"expected exactly one derivative block (derivatives, concise or coefficients), found {found}")
         return None
-    block = blocks[0]
-    if block == "coefficients" and axes == "body":
+    if blocks[0] == COEFFICIENTS and axes == "body":
         check.fail(path + ("axes",), "coefficients are stability-axis data; axes: body is not allowed with them")
-    written = cond.get(block, {})  # the block as written (beside avl: only the keys overriding AVL's)
-    block_values = written if st is None else avl_links.coefficients_of(check, cond, path, st)
-    if block_values is None:  # its problems are recorded
-        return None
-    lon, lat, options = derivative_block(check, block, block_values, path + (block,))
-    category, CLa = _flying_qualities(check, cond, path, block, lon)
-    envelope = None
-    if "sweep" in cond or "uncertainty" in cond:
-        from stabcheck.io.envelope_source import envelope_source  # imported only for a swept or uncertain condition
+    return blocks[0]
 
-        envelope = envelope_source(check, cond, path, units, ref, base_mass, base)
-    if V is None or rho is None or alpha0 is None or gamma0 is None or g is None or (CL is None and "CL" in cond):
-        return None
-    if any("avl" in layer and layer["avl"] is None for layer, _ in layers):
-        return None  # the .mass file's own problems are reported; no follow-on "mass.B is needed"
-    m = mass.get("m") or (mass["W"] / g if mass.get("W") else None)
-    A, B, C, E = (mass.get(k) for k in ("A", "B", "C", "E"))
-    E = E or 0.0
+
+def _mass_valid(check: Checker, cond: dict, path: tuple, mass: dict, where: dict, ref: dict, lon, lat) -> bool:
+    """Whether the condition has the mass and reference numbers its motions need, with physical inertias."""
+    A, B, C = (mass.get(k) for k in ("A", "B", "C"))
     check_needed(check, lon is not None, path, {"mass.B": B, "reference.c": ref.get("c")}, "longitudinal")
     check_needed(check, lat is not None, path, {"mass.A": A, "mass.C": C, "reference.b": ref.get("b")}, "lateral")
     if lat is not None and A and C:
-        check_inertia(check, path, A, C, E, where, overridden="mass" in cond)
-    if m is None or ref.get("S") is None or check.problems or name is None or axes is None:
-        return None  # an invalid name or axes has its problem recorded
-    density_path = path + (("rho",) if "rho" in cond else ("altitude",))
-    keys = {
-        "V": (V, path + ("V",)),
-        "rho": (rho, density_path),
-        "S": (ref["S"], ("reference", "S")),
-        "m": (m, where.get("m", where.get("W"))),
-        "g": (g, path + ("g",) if "g" in cond else None),
-    }
-    if lon is not None:
-        keys.update(c=(ref["c"], ("reference", "c")), B=(B, where.get("B")))
-    if lat is not None:
-        keys.update(b=(ref["b"], ("reference", "b")), A=(A, where.get("A")), C=(C, where.get("C")))
-    if not physics_defined(check, path, keys):
-        return None
-    gamma0_deg, gamma0, alpha0 = gamma0, math.radians(gamma0), math.radians(alpha0)
-    CL_given = CL is not None
-    if CL is None:
-        CL = 2 * m * g * math.cos(gamma0) / (rho * V * V * ref["S"])
-    inputs = forms.Inputs(m, A, B, C, E, V, rho, ref["S"], ref.get("c"), ref.get("b"), CL, bool(options.get("primed")))
-    lon, lat = forms.FORMS[block].to_dimensional(lon, lat, inputs)
-    values = {
-        "V": V,
-        "rho": rho,
-        "altitude": cond.get("altitude"),
-        "m": m,
-        "A": A,
-        "B": B,
-        "C": C,
-        "S": ref["S"],
-        "c": ref.get("c"),
-        "b": ref.get("b"),
-        "g": g,
-        "gamma0": gamma0_deg,
-        "CL": CL if CL_given else None,
-        "paths": {**where, "V": path + ("V",), "rho": density_path, "altitude": density_path, "CL": path + ("CL",)},
-    }
-    warnings = plausibility.condition_warnings(path, units, values, block, written, check.document.mark)
-    return FlightCondition(
-        name=name,
-        V=V,
-        rho=rho,
-        g=g,
-        CL=CL,
-        alpha0=alpha0,
-        gamma0=gamma0,
-        axes=axes,
-        mass=Mass(m, A, B, C, E),
-        reference=Reference(ref["S"], ref.get("c"), ref.get("b")),
-        longitudinal=lon,
-        lateral=lat,
-        line=check.document.mark(path)[0],
-        CL_given=CL_given,
-        category=category,
-        CLa=CLa,
-        envelope=envelope,
-        avl=None if st is None else avl_links.summary_of(st, layers),
-        warnings=warnings,
-        marks=written_marks(check, path + (block,), block, written),
-    )
-
-
-def point_condition(condition: FlightCondition, names, row, filename: str = "<text>") -> FlightCondition:
-    """The point ``row`` (values at the paths ``names``) of a swept or uncertain condition, validated and
-    converted by the same code as a condition written out by hand; InputError if the point is not valid."""
-    source = condition.envelope
-    if source is None:
-        raise ValueError(f"condition {condition.name!r} has no sweep or uncertainty")
-    from stabcheck.envelope.grid import apply_point
-
-    mapping = apply_point(source.mapping, names, row, base_name=condition.name)
-    check = Checker(source.document)
-    point = _condition(check, mapping, source.index, source.units, source.reference, source.mass, source.base)
-    if check.problems or point is None:
-        raise InputError(filename, check.problems or [Problem("not a valid flight condition")])
-    return point
+        check_inertia(check, path, A, C, mass.get("E") or 0.0, where, overridden="mass" in cond)
+    has_mass = bool(mass.get("m") or mass.get("W"))
+    return has_mass and ref.get("S") is not None and not check.problems
 
 
 def _flying_qualities(
@@ -328,13 +341,12 @@ def _flying_qualities(
 
 
 def _density(check: Checker, cond: dict, path: tuple, units: str) -> float | None:
+    """The condition's rho, or its altitude within the ISA table (io.conditions.resolve takes rho from there)."""
     if ("rho" in cond) == ("altitude" in cond):
         found = "both" if "rho" in cond else "neither"
         check.fail(path, f"expected exactly one of rho (density) and altitude (ISA), found {found}")
         return None
     if "rho" in cond:
         return check.number(cond["rho"], path + ("rho",), positive=True)
-    scale = 1 / atmosphere.FOOT if units == "imperial" else 1.0
-    lo, hi = atmosphere.MIN_ALTITUDE_M * scale, atmosphere.MAX_ALTITUDE_M * scale
-    altitude = check.number(cond["altitude"], path + ("altitude",), lo=round(lo), hi=round(hi))
-    return None if altitude is None else atmosphere.density(altitude, units)
+    lo, hi = atmosphere.altitude_range(units)
+    return check.number(cond["altitude"], path + ("altitude",), lo=lo, hi=hi)

@@ -12,8 +12,9 @@ lapse rates) and equations 23, 33a and 33b (geopotential altitude, pressure).
 
 from __future__ import annotations
 
-import math
 from itertools import pairwise
+
+import numpy as np
 
 G0 = 9.80665  # standard gravity [m/s^2]
 R_STAR = 8.31432  # universal gas constant of the 1976 standard [J/(mol K)]
@@ -46,18 +47,24 @@ def _base_pressures() -> tuple[float, ...]:
     return tuple(pressures)
 
 
-def _layer_pressure(p_base: float, t_base: float, lapse: float, dh: float) -> float:
-    """Pressure dh above a layer base, 1976 standard eqs. 33a (lapse) and 33b (isothermal)."""
+def _layer_pressure(p_base: float, t_base: float, lapse: float, dh):
+    """Pressure dh (a number or an array) above a layer base, 1976 standard eqs. 33a (lapse) and 33b (isothermal)."""
     if lapse == 0.0:
-        return p_base * math.exp(-G0 * M0 * dh / (R_STAR * t_base))
+        return p_base * np.exp(-G0 * M0 * dh / (R_STAR * t_base))
     return p_base * (t_base / (t_base + lapse * dh)) ** (G0 * M0 / (R_STAR * lapse))
 
 
 _BASE_PRESSURES = _base_pressures()
 
 
-def density_si(altitude_m: float) -> float:
-    """Air density at a geometric altitude. [kg/m^3]
+def altitude_range(units: str) -> tuple[int, int]:
+    """(lowest, highest) altitude of the table in the file's units, whole metres or feet as the loader checks it."""
+    scale = 1 / FOOT if units == "imperial" else 1.0
+    return round(MIN_ALTITUDE_M * scale), round(MAX_ALTITUDE_M * scale)
+
+
+def density_si(altitude_m):
+    """Air density at a geometric altitude [kg/m^3]: a number, or a numpy array of many altitudes.
 
     Parameters
     ----------
@@ -69,21 +76,25 @@ def density_si(altitude_m: float) -> float:
     temperature T = Tb + L (H - Hb) and pressure (eqs. 33a/33b), and
     rho = P M0 / (R* T).
     """
-    if not MIN_ALTITUDE_M <= altitude_m <= MAX_ALTITUDE_M:
+    h_m = np.asarray(altitude_m, float)
+    if not np.all((h_m >= MIN_ALTITUDE_M) & (h_m <= MAX_ALTITUDE_M)):
         raise ValueError(f"altitude {altitude_m} m is outside {MIN_ALTITUDE_M:.0f} to {MAX_ALTITUDE_M:.0f} m")
-    h = R_EARTH * altitude_m / (R_EARTH + altitude_m)
-    index = max(i for i, layer in enumerate(_LAYERS) if h >= layer[0] or i == 0)
-    h0, t0, lapse = _LAYERS[index]
-    temperature = t0 + lapse * (h - h0)
-    pressure = _layer_pressure(_BASE_PRESSURES[index], t0, lapse, h - h0)
-    return pressure * M0 / (R_STAR * temperature)
+    h = R_EARTH * h_m / (R_EARTH + h_m)
+    index = np.maximum(np.searchsorted([layer[0] for layer in _LAYERS], h, side="right") - 1, 0)
+    density = np.empty_like(h)
+    for i, (h0, t0, lapse) in enumerate(_LAYERS):
+        here = index == i
+        dh = h[here] - h0
+        temperature = t0 + lapse * dh
+        density[here] = _layer_pressure(_BASE_PRESSURES[i], t0, lapse, dh) * M0 / (R_STAR * temperature)
+    return density if density.ndim else float(density)
 
 
-def density(altitude: float, units: str) -> float:
-    """Air density at a geometric altitude in the file's units. [kg/m^3 or slug/ft^3]
+def density(altitude, units: str):
+    """Air density at a geometric altitude in the file's units [kg/m^3 or slug/ft^3]; a number or an array.
 
     ``units`` is ``"SI"`` (altitude in m) or ``"imperial"`` (altitude in ft).
     """
     if units == "imperial":
-        return density_si(altitude * FOOT) * SLUG_PER_FT3
+        return density_si(np.asarray(altitude, float) * FOOT) * SLUG_PER_FT3
     return density_si(altitude)

@@ -11,6 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from stabcheck.io.conditions import layer_mass
 from stabcheck.io.problems import Checker, Problem, describe
 from stabcheck.vocabulary import BLOCK_KEYS, COEFFICIENTS
 
@@ -53,20 +54,15 @@ def layered_mass(check: Checker, layers: list, units: str, st, axes: str | None,
     An AVL .mass file's totals are in the body axes of AVL's x axis (avl.read_mass; E = AVL's Ixz); a
     stability-axis condition takes them rotated by its .st file's Alpha (avl.inertia_in_stability_axes).
     """
-    mass: dict = {}
-    where: dict = {}
+    numbers: list = []
     for layer, layer_path in layers:
         file = layer.get("avl")
-        numbers = {k: v for k, v in layer.items() if k != "avl"}
-        sources = [] if file is None else [(_mass_file_values(check, file, units, st, axes, path), ("avl",))]
-        for values, key_path in [*sources, (numbers, None)]:
-            if "m" in values or "W" in values:
-                for key in ("m", "W"):
-                    mass.pop(key, None)
-                    where.pop(key, None)
-            mass.update(values)
-            where.update({k: layer_path + (key_path or (k,)) for k in values})
-    return mass, where
+        if file is not None:
+            values = _mass_file_values(check, file, units, st, axes, path)
+            numbers.append((values, dict.fromkeys(values, layer_path + ("avl",))))
+        values = {k: v for k, v in layer.items() if k != "avl"}
+        numbers.append((values, {k: layer_path + (k,) for k in values}))
+    return layer_mass(numbers)
 
 
 def _mass_file_values(check: Checker, file: MassFile, units: str, st, axes: str | None, path: tuple) -> dict:

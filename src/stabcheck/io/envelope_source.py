@@ -1,27 +1,28 @@
 """What the loader keeps of a swept or uncertain condition (SPEC section 5) to build any of its points.
 
 The loader (io/aircraft_file.py) validates a condition's ``sweep``/``uncertainty`` keys here and keeps the
-condition as written; ``aircraft_file.point_condition`` later builds each grid point or sample from it with
-the same code as a condition written out by hand.
+condition's checked numbers; envelope.points builds each grid point or sample from them with the code that
+converts a condition written out by hand (io.conditions.resolve).
 """
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from stabcheck.envelope.grid import held_derivatives_warning
-from stabcheck.envelope.paths import Context
-from stabcheck.envelope.spec import Envelope, parse_envelope
+from stabcheck.io.conditions import Written
+from stabcheck.io.envelope_paths import Context
+from stabcheck.io.envelope_spec import Envelope, parse_envelope
 from stabcheck.io.problems import Checker
-from stabcheck.io.yaml12 import Document
 from stabcheck.records import record
 from stabcheck.vocabulary import BLOCK_KEYS
+
+_AIR_DATA = ("V", "rho", "altitude")
 
 
 @record(frozen=True)
 class EnvelopeSource:
     """A swept or uncertain condition: its parsed ``sweep``/``uncertainty`` (envelope.spec.Envelope), the
-    held-derivatives warning (or None), and what ``point_condition`` needs to build any of its points."""
+    held-derivatives warning (or None), the condition as written (``mapping``, at ``index`` of the file's
+    conditions, with the file's ``units``, ``reference`` and raw top-level ``mass``) and ``written``, its
+    checked numbers (io.conditions.Written), from which envelope.points builds any of its points."""
 
     envelope: Envelope
     warning: str | None
@@ -30,19 +31,29 @@ class EnvelopeSource:
     units: str
     reference: dict
     mass: dict
-    document: Document
-    base: Path = Path(".")  # the aircraft file's folder, where its AVL files are
+    written: Written
 
 
-def envelope_source(
-    check: Checker, cond: dict, path: tuple, units: str, ref: dict, base_mass: dict, base: Path
-) -> EnvelopeSource:
-    """The EnvelopeSource of the condition ``cond`` at ``path`` (``("conditions", i)``); problems go to ``check``."""
+def parse_envelope_keys(
+    check: Checker, cond: dict, path: tuple, units: str, ref: dict, base_mass: dict
+) -> tuple[Envelope, str | None]:
+    """The parsed ``sweep``/``uncertainty`` of the condition ``cond`` at ``path`` and its held-derivatives warning;
+    problems go to ``check``."""
     envelope = parse_envelope(check, cond, path, Context(units, base_mass, ref, BLOCK_KEYS))
     names = (
         *(envelope.sweep.names if envelope.sweep else ()),
         *(envelope.uncertainty.names if envelope.uncertainty else ()),
     )
-    return EnvelopeSource(
-        envelope, held_derivatives_warning(cond, names), cond, path[1], units, ref, base_mass, check.document, base
+    return envelope, held_derivatives_warning(cond, names)
+
+
+def held_derivatives_warning(condition: dict, names) -> str | None:
+    """The once-per-condition warning when V or rho varies and the derivatives are not coefficients."""
+    block = next((b for b in ("derivatives", "concise") if b in condition), None)
+    varied = [n for n in names if n in _AIR_DATA]
+    if block is None or not varied:
+        return None
+    return (
+        f"{', '.join(varied)} varies but the {block} are dimensional: they are held as written at every point "
+        "(write the condition in coefficients to re-dimensionalise them with V and rho)"
     )

@@ -8,6 +8,7 @@ the same axes and units as its input.
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 from stabcheck.records import record
 from stabcheck.vocabulary import (
@@ -19,6 +20,11 @@ from stabcheck.vocabulary import (
     LONGITUDINAL_KEYS,
     SIDESLIP_FORMS,
 )
+
+if TYPE_CHECKING:
+    from numpy.typing import NDArray
+
+    Value = float | NDArray  # one condition's number, or the (n,) numbers of n points
 
 
 def _filled(values: dict, keys) -> dict:
@@ -47,7 +53,7 @@ def concise_longitudinal(values: dict, m, B) -> dict:
 
 def concise_lateral(values: dict, m, A, C, E, V, primed: bool) -> dict:
     """Concise lateral derivatives (Y per unit mass, L per Ixx, N per Izz) to dimensional; numbers or numpy
-    arrays of one length (envelope/points.py), the same operations in the same order either way.
+    arrays of one length (io.conditions: many points at once).
 
     Sideslip forms: Yv = Ybeta / V, Lv = Lbeta / V, Nv = Nbeta / V (beta = v / V).
     Primed (inertia-coupled) forms, L' = (C L + E N)/(AC - E^2),
@@ -76,8 +82,8 @@ LONGITUDINAL_OPTIONAL = ("CLq", "CLadot", "Cmadot", "CLu", "CDu", "Cmu", "CTu") 
 def coefficients_longitudinal(co: dict, rho, V, S, c, CL) -> dict:
     """Non-dimensional longitudinal coefficients (stability axes) to dimensional derivatives.
 
-    Numbers or numpy arrays of one length (envelope/points.py builds many points at once): the same
-    operations in the same order either way, so the same bits. A key the result does not set is 0.0.
+    Numbers or numpy arrays of one length (io.conditions: many points at once). A key the result does not
+    set is 0.0.
 
     Etkin & Reid (1996) Table 4.4 in lift/drag form, constant thrust unless CTu;
     h = rho V S / 2, k = rho V S / 4:
@@ -127,24 +133,25 @@ def coefficients_lateral(co: dict, rho, V, S, b) -> dict:
 
 @record(frozen=True)
 class Inputs:
-    """What a derivative form may need to become dimensional, in the file's units.
+    """What a derivative form may need to become dimensional, in the file's units: numbers, or (n,) arrays of n
+    points (io.conditions).
 
     m [kg or slug]; A, B, C, E inertias [kg m^2 or slug ft^2] (None where the motion needs none);
     V [m/s or ft/s]; rho [kg/m^3 or slug/ft^3]; S, c, b reference area and lengths; CL trim lift
     coefficient; ``primed`` the concise block's inertia-coupling flag.
     """
 
-    m: float
-    A: float | None
-    B: float | None
-    C: float | None
-    E: float
-    V: float
-    rho: float
+    m: Value
+    A: Value | None
+    B: Value | None
+    C: Value | None
+    E: Value
+    V: Value
+    rho: Value
     S: float
     c: float | None
     b: float | None
-    CL: float
+    CL: Value
     primed: bool = False
 
 

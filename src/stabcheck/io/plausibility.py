@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
+from stabcheck.io.conditions import level_cl
 from stabcheck.model import InputWarning
 
 FOOT = 0.3048  # [m]
@@ -95,7 +96,7 @@ def _per_degree(co: dict, path: tuple, warn) -> None:
 def _lift(v: dict, where: dict, warn) -> None:
     if v["CL"] is None or v["gamma0"] != 0:
         return
-    level = 2 * v["m"] * v["g"] / (v["rho"] * v["V"] ** 2 * v["S"])
+    level = float(level_cl(v["m"], v["g"], 0.0, v["rho"], v["V"], v["S"]))
     if math.isfinite(level) and level > 0 and abs(v["CL"] - level) > CL_TOLERANCE * level:
         warn(
             where["CL"],

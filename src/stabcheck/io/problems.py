@@ -100,15 +100,9 @@ class Checker:
         except OverflowError:
             self.fail(path, f"expected a finite number, found an integer too large for a float ({str(value)[:20]}...)")
             return None
-        if not math.isfinite(number):
-            found = "a number that overflows" if isinstance(value, float) and abs(value) == math.inf else repr(value)
-            self.fail(path, f"expected a finite number, found {found}")
-            return None
-        if positive and number <= 0:
-            self.fail(path, f"expected a positive number, found {value!r}")
-            return None
-        if lo is not None and hi is not None and not lo <= number <= hi:
-            self.fail(path, f"expected a number from {lo:g} to {hi:g}, found {value!r}")
+        message = number_problem(value, positive, lo, hi)
+        if message is not None:
+            self.fail(path, message)
             return None
         return number
 
@@ -127,6 +121,19 @@ class Checker:
             self.fail(path, f"expected true or false, found {describe(value)}")
             return None
         return value
+
+
+def number_problem(value: float, positive: bool = False, lo=None, hi=None) -> str | None:
+    """What is wrong with a number (int or float) that must be finite, and > 0 or within [lo, hi]; None if nothing."""
+    number = float(value)
+    if not math.isfinite(number):
+        found = "a number that overflows" if isinstance(value, float) and abs(value) == math.inf else repr(value)
+        return f"expected a finite number, found {found}"
+    if positive and number <= 0:
+        return f"expected a positive number, found {value!r}"
+    if lo is not None and hi is not None and not lo <= number <= hi:
+        return f"expected a number from {lo:g} to {hi:g}, found {value!r}"
+    return None
 
 
 def suggest(word: str, choices) -> str:

@@ -7,7 +7,7 @@ Each check records its Problem on the loader's Checker, naming the key as writte
 
 from __future__ import annotations
 
-import math
+import numpy as np
 
 from stabcheck.io import forms
 from stabcheck.io.problems import Checker, format_path
@@ -30,28 +30,40 @@ COEFFICIENT_OF = {
 }
 
 
-def check_inertia(check: Checker, path: tuple, A: float, C: float, E: float, where: dict, overridden: bool) -> None:
-    """A C - E^2 > 1e-9 A C, else an error naming the keys (and the condition's override, when it has one)."""
+def singular_inertia(A, C, E):
+    """Whether A C - E^2 <= 1e-9 A C (numbers or arrays): inertias not physical, or singular within rounding."""
+    return np.logical_not(A * C - E * E > SINGULAR_INERTIA * A * C)
+
+
+def inertia_message(A: float, C: float, E: float, where: dict, overridden: bool) -> str:
+    """The error of singular inertias, naming the keys (and the condition's override, when it has one)."""
     determinant = A * C - E * E
-    if determinant > SINGULAR_INERTIA * A * C:
-        return
     keys = ", ".join(format_path(where[k]) for k in ("A", "C", "E") if k in where)
     after = " (after this condition's mass override)" if overridden else ""
     judged = "<= 0" if determinant <= 0 else f"<= {SINGULAR_INERTIA:g} A C (singular within rounding)"
-    check.fail(path, f"inertias are not physical: A C - E^2 = {determinant:.4g} {judged}{after}; from {keys}")
+    return f"inertias are not physical: A C - E^2 = {determinant:.4g} {judged}{after}; from {keys}"
 
 
-def physics_defined(check: Checker, path: tuple, keys: dict) -> bool:
-    """Whether the products and quotients of SPEC 1.2 are finite and non-zero; else an error naming the key
-    whose magnitude is most extreme (a chord of 1e-300, a speed that overflows rho V^2 S)."""
-    value = {k: v for k, (v, _p) in keys.items()}
-    for key, number in value.items():  # m = W/g can underflow to 0 although W > 0
-        if not (number > 0 and math.isfinite(number)):
-            check.fail(
-                keys[key][1] or path,
-                f"gives {key} = {number:g}: the physics is undefined; check the value and the file's units",
+def check_inertia(check: Checker, path: tuple, A: float, C: float, E: float, where: dict, overridden: bool) -> None:
+    """A C - E^2 > 1e-9 A C, else an error at the condition."""
+    if singular_inertia(A, C, E):
+        check.fail(path, inertia_message(A, C, E, where, overridden))
+
+
+def undefined(keys: dict) -> dict:
+    """Row -> (key, message) for each row where a product or quotient of SPEC 1.2 is not finite and non-zero.
+
+    ``keys``: name -> ((n,) values, key path); the first of the quantities that is not positive and finite
+    (m = W/g can underflow to 0 although W > 0), else the first product or quotient beyond 1e+-250, named by
+    the key whose magnitude is most extreme (a chord of 1e-300, a speed that overflows rho V^2 S)."""
+    value = {k: np.asarray(v, float) for k, (v, _p) in keys.items()}
+    found: dict = {}
+    for key, number in value.items():
+        for i in np.flatnonzero(~((number > 0) & np.isfinite(number))):
+            found.setdefault(
+                int(i),
+                (key, f"gives {key} = {number[i]:g}: the physics is undefined; check the value and the file's units"),
             )
-            return False
     # formula -> (numerator keys, denominator keys), each key once per power
     groups = {
         "rho V S": (("rho", "V", "S"), ()),
@@ -76,19 +88,21 @@ def physics_defined(check: Checker, path: tuple, keys: dict) -> bool:
                 "C/(m b^2)": (("C",), ("m", "b", "b")),
             }
         )
-    for formula, (over, under) in groups.items():
-        exponent = sum(math.log10(value[k]) for k in over) - sum(math.log10(value[k]) for k in under)
-        if -DEGENERATE_EXPONENT < exponent < DEGENERATE_EXPONENT:
-            continue
-        culprit = max(set(over + under), key=lambda k: abs(math.log10(value[k])))
-        verb = "overflow" if exponent > 0 else "underflow to zero"
-        check.fail(
-            keys[culprit][1] or path,
-            f"{value[culprit]:g} makes {formula} {verb} (about 1e{exponent:.0f}); "
-            "the physics is undefined: check the value and the file's units",
-        )
-        return False
-    return True
+    with np.errstate(all="ignore"):
+        log = {k: np.log10(v) for k, v in value.items()}
+        for formula, (over, under) in groups.items():
+            exponent = np.asarray(sum(log[k] for k in over) - sum(log[k] for k in under))
+            for i in np.flatnonzero(~((exponent > -DEGENERATE_EXPONENT) & (exponent < DEGENERATE_EXPONENT))):
+                if int(i) in found:
+                    continue
+                culprit = max(set(over + under), key=lambda k: abs(log[k][i]))
+                verb = "overflow" if exponent[i] > 0 else "underflow to zero"
+                found[int(i)] = (
+                    culprit,
+                    f"{value[culprit][i]:g} makes {formula} {verb} (about 1e{exponent[i]:.0f}); "
+                    "the physics is undefined: check the value and the file's units",
+                )
+    return found
 
 
 def written_marks(check: Checker, path: tuple, block: str, written: dict) -> dict:

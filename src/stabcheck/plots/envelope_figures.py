@@ -7,8 +7,8 @@
 - **Uncertainty** (``cloud_roots``): the Monte Carlo keeps only counts and the worst samples, not the roots,
   so the cloud is a *bounded re-draw*: the first ``ceil(limit / P)`` samples (default limit CLOUD_SAMPLES)
   of the run's own seeded stream (envelope.sampling.draw_chunk: the sampling scheme makes the first n
-  samples of any chunking the same numbers) at each of the P grid points, built with the loader's
-  ``point_condition`` as the run builds them and analysed with engine.check_conditions. The cloud shows
+  samples of any chunking the same numbers) at each of the P grid points, built with
+  ``envelope.points.point_condition`` as the run builds them and analysed with engine.check_conditions. The cloud shows
   where those samples' exact roots lie, per mode; it is a picture of the spread, not the run's P(pass),
   which counts every sample. Samples that are not a valid condition, or whose equations cannot be solved,
   have no roots and are counted in ``skipped``.
@@ -129,9 +129,10 @@ def cloud_roots(filename: str, condition, config=None, grading=None, limit: int 
     """
     from stabcheck import engine
     from stabcheck.envelope.grid import apply_point, grid_chunk
-    from stabcheck.envelope.paths import Context, nominal_values
+    from stabcheck.envelope.points import point_condition
     from stabcheck.envelope.sampling import draw_chunk
-    from stabcheck.io.aircraft_file import InputError, point_condition
+    from stabcheck.io.aircraft_file import InputError
+    from stabcheck.io.envelope_paths import Context, nominal_values
 
     source = condition.envelope
     sweep, spec = source.envelope.sweep, source.envelope.uncertainty

@@ -11,15 +11,14 @@ from __future__ import annotations
 import math
 
 from stabcheck.io import atmosphere
+from stabcheck.io.conditions import GRAVITY, MAX_ANGLE_DEG, POSITIVE, layer_mass, level_cl
 from stabcheck.io.problems import Checker, describe, suggest
 from stabcheck.records import field, record
 
 SCALAR_PATHS = ("V", "rho", "altitude", "g", "CL", "alpha0", "gamma0")
 MASS_FIELDS = ("m", "W", "A", "B", "C", "E")
-POSITIVE = frozenset({"V", "rho", "g", "mass.m", "mass.W", "mass.A", "mass.B", "mass.C"})
 TRIM_PATHS = ("V", "rho", "altitude", "mass.m", "mass.W")  # what the level-flight CL depends on
 SAME_QUANTITY = {"rho": "altitude", "altitude": "rho", "mass.m": "mass.W", "mass.W": "mass.m"}
-GRAVITY = {"SI": 9.80665, "imperial": 32.174}  # as aircraft.GRAVITY [m/s^2], [ft/s^2]
 _SIDESLIP = {"Ybeta": "Yv", "Lbeta": "Lv", "Nbeta": "Nv", "Yv": "Ybeta", "Lv": "Lbeta", "Nv": "Nbeta"}
 _NOT_NUMBERS = ("primed",)
 
@@ -126,11 +125,10 @@ def _why_not(key: str, block: str, condition: dict) -> str:
 def check_value(check: Checker, value, where: tuple, path: str, context: Context) -> float | None:
     """A number a path may take: positive where the quantity must be, altitude within the ISA table."""
     if path == "altitude":
-        scale = 1 / atmosphere.FOOT if context.units == "imperial" else 1.0
-        lo, hi = round(atmosphere.MIN_ALTITUDE_M * scale), round(atmosphere.MAX_ALTITUDE_M * scale)
+        lo, hi = atmosphere.altitude_range(context.units)
         return check.number(value, where, lo=lo, hi=hi)
     if path in ("alpha0", "gamma0"):
-        return check.number(value, where, lo=-89.0, hi=89.0)
+        return check.number(value, where, lo=-MAX_ANGLE_DEG, hi=MAX_ANGLE_DEG)
     return check.number(value, where, positive=path in POSITIVE)
 
 
@@ -143,12 +141,8 @@ def nominal_values(condition: dict, paths, context: Context | None = None) -> di
     ``CL`` when not written: the level-flight CL = 2 m g cos(gamma0) / (rho V^2 S).
     """
     context = context or Context()
-    mass = dict(context.mass) if isinstance(context.mass, dict) else {}
-    override = _mapping(condition.get("mass"))
-    if "m" in override or "W" in override:
-        mass.pop("m", None)
-        mass.pop("W", None)
-    mass.update(override)
+    layers = [_mapping(context.mass), _mapping(condition.get("mass"))]
+    mass, _ = layer_mass([(layer, dict.fromkeys(layer)) for layer in layers])
     g = _float(condition.get("g", GRAVITY.get(context.units, GRAVITY["SI"])))
     m = _float(mass.get("m"))
     weight = _float(mass.get("W"))
@@ -202,4 +196,4 @@ def _level_cl(condition: dict, m, g, context: Context) -> float | None:
     gamma0 = math.radians(_float(condition.get("gamma0", 0.0)) or 0.0)
     if None in (V, S, rho, m, g) or not (V and S and rho):
         return None
-    return 2 * m * g * math.cos(gamma0) / (rho * V * V * S)
+    return float(level_cl(m, g, gamma0, rho, V, S))

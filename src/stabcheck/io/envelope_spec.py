@@ -29,8 +29,7 @@ from __future__ import annotations
 
 import math
 
-from stabcheck.envelope.options import MAX_CONDITIONS
-from stabcheck.envelope.paths import (
+from stabcheck.io.envelope_paths import (
     POSITIVE,
     SAME_QUANTITY,
     TRIM_PATHS,
@@ -42,6 +41,7 @@ from stabcheck.envelope.paths import (
 from stabcheck.io.problems import Checker, describe
 from stabcheck.records import record
 
+MAX_CONDITIONS = 10**8  # grid points x samples, per condition and per run (SPEC section 5)
 MAX_STEPS = 10**6  # values on one range axis
 DISTRIBUTIONS = ("uniform", "normal")
 PARAMETER_KEYS = ("relative", "sigma", "from", "to", "distribution")

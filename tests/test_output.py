@@ -7,7 +7,7 @@ import os
 
 import pytest
 
-from stabcheck import report
+from stabcheck.io.safe_files import write_atomic
 from tests.conftest import REFERENCE
 
 B747 = REFERENCE / "etkin-747-cruise.yaml"
@@ -59,5 +59,5 @@ def test_missing_directory_is_exit_2_not_a_traceback(run_cli, tmp_path):
 def test_write_atomic_replaces_the_whole_file(tmp_path):
     out = tmp_path / "r.txt"
     out.write_text("a much longer earlier report\n")
-    report.write_atomic(str(out), "new\n")
+    write_atomic(str(out), "new\n")
     assert out.read_text() == "new\n"

@@ -84,7 +84,8 @@ def export(path: str | PathLike, export_format: str = "json", target=None) -> st
 
     ``json``: the JSON text (A rows, state names and units, axes); ``python``: Python source that
     builds python-control ``ss`` objects; ``mat``: writes a MATLAB file to ``target`` (a path or a
-    binary file) through scipy.io.savemat and returns None. Raises InputError as ``load`` does.
+    binary file) through scipy.io.savemat and returns None; a path is written by io.safe_files.write_atomic
+    (OSError, UnsafeFileError when it is a link, a FIFO or the file read). Raises InputError as ``load`` does.
     """
     import json
 
@@ -96,7 +97,16 @@ def export(path: str | PathLike, export_format: str = "json", target=None) -> st
     if export_format == "python":
         return statespace.python_source(aircraft)
     if export_format == "mat":
-        statespace.write_mat(aircraft, target)
+        if isinstance(target, (str, PathLike)):  # a path: written whole or not at all, as every report
+            import io
+
+            from stabcheck.io.safe_files import write_atomic
+
+            buffer = io.BytesIO()
+            statespace.write_mat(aircraft, buffer)
+            write_atomic(target, buffer.getvalue(), inputs=[path])
+        else:
+            statespace.write_mat(aircraft, target)
         return None
     raise ValueError(f"unknown export format {export_format!r}; expected one of {', '.join(EXPORT_FORMATS)}")
 

@@ -86,7 +86,8 @@ def run_check(
 ) -> int:
     from stabcheck.api import check
     from stabcheck.config import ConfigError, load_config
-    from stabcheck.report import RenderOptions, write_atomic, write_report
+    from stabcheck.io.safe_files import write_atomic
+    from stabcheck.report import RenderOptions, write_report
     from stabcheck.report.progress import ProgressBar
 
     try:

@@ -59,7 +59,6 @@ def export_command(path, export_format, output, debug) -> None:
 def _export(path, export_format, output) -> int:
     from stabcheck.api import export
     from stabcheck.io.aircraft_file import InputError
-    from stabcheck.report import write_atomic
 
     is_mat = output is not None and output.lower().endswith(".mat")
     export_format = export_format or ("mat" if is_mat else "json")
@@ -72,7 +71,9 @@ def _export(path, export_format, output) -> int:
     try:
         text = export(path, export_format, output)
         if text is not None and output is not None:
-            write_atomic(output, text)
+            from stabcheck.io.safe_files import write_atomic
+
+            write_atomic(output, text, inputs=[path])
         elif text is not None:
             click.echo(text, nl=False)
     except InputError as exc:

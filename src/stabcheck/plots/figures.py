@@ -68,10 +68,25 @@ def check_output(output: str | None, show: bool = False, suffixes=SUFFIXES) -> N
         )
 
 
-def save(fig, output: str | None, show: bool = False) -> None:
-    """Write ``fig`` by the suffix of ``output`` (png, svg, pdf); show it in a window when asked."""
+def write_file(output: str, data, inputs=()) -> None:
+    """``data`` (bytes or text) written to ``output`` by io.safe_files.write_atomic, as every report is;
+    PlotError "cannot write OUTPUT: reason" (exit 2) when it cannot be (a link, a FIFO, an input, a folder
+    that is missing or not writable, a full disk)."""
+    from stabcheck.io.safe_files import write_atomic
+
+    try:
+        write_atomic(output, data, inputs)
+    except OSError as exc:
+        raise PlotError(f"cannot write {output}: {exc.strerror or exc}") from None
+
+
+def save(fig, output: str | None, show: bool = False, inputs=()) -> None:
+    """Write ``fig`` by the suffix of ``output`` (png, svg, pdf) through ``write_file`` (rendered to bytes
+    first, so a picture is written whole or not at all); show it in a window when asked."""
     if output is not None:
-        fig.savefig(output, format=Path(output).suffix.lower()[1:], bbox_inches="tight")
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format=Path(output).suffix.lower()[1:], bbox_inches="tight")
+        write_file(output, buffer.getvalue(), inputs)
     if show:
         import matplotlib.pyplot as plt
 

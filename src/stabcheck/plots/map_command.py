@@ -20,6 +20,7 @@ from stabcheck.plots.figures import (
     require_contourpy,
     require_matplotlib,
     save,
+    write_file,
 )
 from stabcheck.plots.lateral_map import COEFFICIENT_DERIVATIVES
 
@@ -154,7 +155,7 @@ def map_files(paths, output: str | None = None, options: dict | None = None, eva
         if as_json:
             text = json.dumps(data)
             if output:
-                Path(output).write_text(text + "\n", "utf-8")
+                write_file(output, text + "\n", paths)
             else:
                 print(text)
             return 0
@@ -170,7 +171,7 @@ def map_files(paths, output: str | None = None, options: dict | None = None, eva
             spiral_limit,
         )
         ax.set_title(f"{data['aircraft']} — {data['condition']}: lateral stability (notes Fig. 5)", fontsize=10)
-        save(fig, output, options.get("show", False))
+        save(fig, output, options.get("show", False), paths)
     except PlotError as exc:
         print(f"stabcheck: {exc}", file=sys.stderr)
         return 2

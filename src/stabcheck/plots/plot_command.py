@@ -170,7 +170,7 @@ def plot_files(paths, kind: str = "poles", output: str | None = None, options: d
         if not any(r.conditions for r in results):
             raise PlotError("no condition to draw")
         fig, _ = figure_for(results, kind, options)
-        save(fig, output, options.get("show", False))
+        save(fig, output, options.get("show", False), paths)
     except PlotError as exc:
         print(f"stabcheck: {exc}", file=sys.stderr)
         return 2

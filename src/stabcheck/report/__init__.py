@@ -1,4 +1,4 @@
-"""Reports: the JSON document, the table, GitHub and JUnit formats, and the atomic report write.
+"""Reports: the JSON document, the table, GitHub and JUnit formats (written to a file by io.safe_files.write_atomic).
 
 Renderers only read findings (engine.FileResult, ConditionResult, rules.Check);
 they compute nothing. ``FORMATS`` is the registry: a format's name (vocabulary.FORMATS)
@@ -9,10 +9,7 @@ To add a format: a module with ``render_report``, a line here, its name in vocab
 
 from __future__ import annotations
 
-import errno
 import importlib
-import os
-from pathlib import Path
 from typing import Any
 
 from stabcheck.records import record
@@ -58,35 +55,3 @@ def write_report(format_name: str, results, options: RenderOptions | None, sink)
         module.write_report(results, options, sink)
     else:
         sink(module.render_report(results, options))
-
-
-def write_atomic(path: str, text) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same directory and a rename.
-
-    ``text``: a str, or a function that writes the text by calling the sink it is given (write_report).
-
-    A reader never sees a half-written report, and a failed write (OSError) leaves
-    any earlier file at ``path`` as it was. A target that exists and is not a regular
-    file (a device, a FIFO, a symbolic link, a folder) is never replaced (OSError).
-    """
-    import tempfile  # (and the shutil it imports) only when a report is written to a file
-
-    target = Path(path)
-    if target.is_symlink() or (target.exists() and not target.is_file()):
-        raise IsADirectoryError(errno.EEXIST, "exists and is not a regular file; not replaced", str(target))
-    fd, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    try:
-        umask = os.umask(0)
-        os.umask(umask)
-        os.fchmod(fd, 0o666 & ~umask)  # the permissions a newly created file gets, not mkstemp's 0600
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
-            if isinstance(text, str):
-                handle.write(text)
-            else:
-                text(handle.write)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(temporary, target)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise

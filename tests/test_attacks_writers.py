@@ -178,3 +178,127 @@ def test_sigterm_to_a_running_plot_leaves_no_temporary_file(tmp_path):
         process.send_signal(signal.SIGTERM)
         process.wait(timeout=60)
         assert leftovers(tmp_path) == []
+
+
+# ---- item 5: exported Python is data, not code ----
+
+PAYLOAD_NAMES = {
+    # each would create PWNED-<n> in the working folder if the export let it run as code
+    "aircraft": 'Navion """; open("PWNED-1", "w").close(); """ # x\n\'\'\'; open("PWNED-2", "w").close() \\',
+    "first": 'M0.8 """; open("PWNED-3","w").close() #\r\n= , \\',
+    "second": 'x\'); open("PWNED-4", "w").close(); (\'::a.b',
+}
+
+
+def hostile_navion(tmp_path, names=PAYLOAD_NAMES):
+    """navion.yaml with two conditions and names that break out of a docstring, a comment or a string."""
+    import json
+
+    head, condition = NAVION.read_text().split("conditions:\n")
+    head = head.replace("aircraft: North American Navion", "aircraft: " + json.dumps(names["aircraft"]))
+    conditions = [condition.replace("name: sea level 176 ft/s", "name: " + json.dumps(names[key])) for key in names]
+    path = tmp_path / "hostile.yaml"
+    path.write_text(head + "conditions:\n" + "".join(conditions[1:]))
+    return path
+
+
+STUB_CONTROL = """\
+class StateSpace:
+    def __init__(self, A, B, C, D, states, outputs, name):
+        self.A, self.states, self.outputs, self.name = A, states, outputs, name
+
+
+def ss(A, B, C, D, **keywords):
+    return StateSpace(A, B, C, D, **keywords)
+"""
+
+
+def test_exported_python_runs_no_name_as_code(tmp_path, run_cli):
+    """The exported module runs (against a stand-in control module) and creates no file; every name comes
+    back from its literals exactly as the aircraft file spells it."""
+    import json
+
+    from stabcheck.api import load
+
+    path = hostile_navion(tmp_path)
+    aircraft = load(path)
+    work = tmp_path / "run"
+    work.mkdir()
+    (work / "control.py").write_text(STUB_CONTROL)
+    result = run_cli("export", "--format", "python", "-o", work / "hostile_ss.py", path)
+    assert result.exit_code == 0, result.stderr
+    source = (work / "hostile_ss.py").read_text()
+    compile(source, "hostile_ss.py", "exec")
+    probe = (
+        "import json, hostile_ss as m\n"
+        "print(json.dumps([m.AIRCRAFT, m.conditions, [[*k, s.name] for k, s in m.systems.items()], m.__doc__]))\n"
+    )
+    ran = subprocess.run(
+        [sys.executable, "-c", probe], cwd=work, capture_output=True, text=True, timeout=60, check=False, env=ENV
+    )
+    assert ran.returncode == 0, ran.stderr
+    assert sorted(p.name for p in work.iterdir() if p.name.startswith("PWNED")) == []
+    name, conditions, systems, doc = json.loads(ran.stdout)
+    assert name == aircraft.name == PAYLOAD_NAMES["aircraft"]
+    assert conditions == [c.name for c in aircraft.conditions] == [PAYLOAD_NAMES["first"], PAYLOAD_NAMES["second"]]
+    expected = [
+        [c.name, motion, f"condition_{n}_{motion}"]
+        for n, c in enumerate(aircraft.conditions, 1)
+        for motion in ("longitudinal", "lateral")
+    ]
+    assert systems == expected
+    assert all(value.isidentifier() for *_, value in systems)  # python-control 0.10 refuses a "."
+    assert "PWNED" not in doc
+
+
+def test_no_name_reaches_a_comment_or_the_docstring(tmp_path, run_cli):
+    """Every line holding a name is an assignment of literals: tokenize finds the names only in STRING tokens."""
+    import io
+    import tokenize
+
+    source = run_cli("export", "--format", "python", hostile_navion(tmp_path)).stdout
+    for token in tokenize.generate_tokens(io.StringIO(source).readline):
+        if token.type in (tokenize.COMMENT, tokenize.NAME):
+            assert "PWNED" not in token.string and token.string != "open", token
+
+
+SHIPPED = sorted((ROOT / "aircraft").rglob("*.yaml"))
+
+
+@pytest.mark.skipif(
+    __import__("importlib").util.find_spec("control") is None,
+    reason="python-control is not installed (pip install control; stabcheck does not depend on it)",
+)
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
+def test_exported_script_runs_under_python_control_with_the_checks_roots(tmp_path, run_cli, path):
+    """Each shipped file's export run as a script by the real python-control (four have a "." in a condition
+    name, which control 0.10 refuses in a system name): its poles are numpy's eigenvalues of the exported A
+    and the roots the check reports."""
+    import json
+
+    import numpy as np
+
+    from tests.test_export import assert_same, reported_roots
+
+    script = tmp_path / "exported_ss.py"
+    assert run_cli("export", "--format", "python", "-o", script, path).exit_code == 0
+    probe = (
+        "import json, runpy, control\n"
+        f"m = runpy.run_path({str(script)!r})\n"
+        "print(json.dumps([[k[1], [[z.real, z.imag] for z in control.poles(s)]] for k, s in m['systems'].items()]))\n"
+    )
+    ran = subprocess.run(
+        [sys.executable, "-c", probe], cwd=tmp_path, capture_output=True, text=True, timeout=120, check=False, env=ENV
+    )
+    assert ran.returncode == 0, ran.stderr
+    poles = [(motion, [complex(*z) for z in zs]) for motion, zs in json.loads(ran.stdout)]
+    exported = json.loads(run_cli("export", path).stdout)["conditions"]
+    matrices = [(m, np.array(c[m]["A"])) for c in exported for m in ("longitudinal", "lateral") if m in c]
+    assert [m for m, _ in poles] == [m for m, _ in matrices] and poles
+    for (_, found), (_, A) in zip(poles, matrices, strict=True):
+        assert_same(found, np.linalg.eigvals(A))
+    reported = [
+        (m, roots[m]) for roots in reported_roots(run_cli, path) for m in ("longitudinal", "lateral") if m in roots
+    ]
+    for (_, found), (_, expected) in zip(poles, reported, strict=True):
+        assert_same(found, expected, tolerance=1e-8)

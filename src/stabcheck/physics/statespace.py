@@ -91,34 +91,47 @@ def _matrix_source(A) -> str:
     return f"np.array([\n        {rows},\n    ])"
 
 
+def system_name(number: int, motion: str) -> str:
+    """The ``name=`` of a condition's control.ss: ``condition_<n>_<motion>``, n the condition number from 1.
+
+    A valid identifier (python-control 0.10 refuses a ``.`` in a system name) and unique within a file,
+    whatever the condition's own name holds; that name is kept in the ``systems`` key and ``conditions``.
+    """
+    return f"condition_{number}_{motion}"
+
+
 def python_source(aircraft) -> str:
     """Python source that builds one python-control ``ss`` object per condition and motion.
 
     B = zeros((4, 1)), C = eye(4), D = zeros((4, 1)): the free motion, every state an
     output. The numbers are written with repr, so they are the exported floats exactly.
+    Every name from the file is a Python literal (repr), never inside the docstring or a
+    comment, so no name can run code; the systems' ``name=`` is ``system_name``.
     The generated module imports numpy and control (python-control 0.9 or later, for
     the ``states``/``outputs``/``name`` keywords); stabcheck does not depend on it.
     """
     lines = [
-        f'"""State-space models of {aircraft.name}, written by stabcheck.',
+        '"""State-space models of the aircraft named in AIRCRAFT, written by stabcheck.',
         "",
         "x' = A x, B = 0, C = I, D = 0 (one dummy input); units "
         f"{aircraft.units}: velocities in {_SPEED[aircraft.units]}, rates in rad/s, angles in rad.",
         "systems[(condition name, motion)] is a control.StateSpace; control.poles(...) are stabcheck's exact roots.",
+        "conditions lists the condition names in the file's order; the n-th is condition_<n>_<motion> in name=.",
         '"""',
         "",
         "import control",
         "import numpy as np",
         "",
+        f"AIRCRAFT = {aircraft.name!r}",
+        f"conditions = {[c.name for c in aircraft.conditions]!r}",
         "systems = {}",
     ]
-    for _n, condition, motion, A, names, _units in _systems(aircraft):
-        name = f"{condition.name} {motion}"
+    for n, condition, motion, A, names, _units in _systems(aircraft):
         lines += [
             f"systems[({condition.name!r}, {motion!r})] = control.ss(",
             f"    {_matrix_source(A)},",
             "    np.zeros((4, 1)), np.eye(4), np.zeros((4, 1)),",
-            f"    states={list(names)!r}, outputs={list(names)!r}, name={name!r},",
+            f"    states={list(names)!r}, outputs={list(names)!r}, name={system_name(n, motion)!r},",
             ")",
         ]
     return "\n".join(lines) + "\n"

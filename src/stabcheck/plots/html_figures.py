@@ -46,27 +46,28 @@ def html_report(results, profile: str = "notes", options: dict | None = None) ->
 
     config = options.get("config")
     limits = poles.notes_limits(config.rules if config is not None else None)
-    for r in results:
-        for c in r.conditions:
+    for i, r in enumerate(results):
+        for j, c in enumerate(r.conditions):
             fig = new_figure((6.5, 3.6), dpi=options.get("dpi", 80))
             ax = fig.subplots()
             poles.pole_map(ax, condition_dict(c), drawn_limits(c, limits))
             ax.set_title(figure_title(r, c), fontsize=9)
-            figures[figure_key(r.path, c.analysis.condition.name)] = svg_text(fig)
+            figures[figure_key(i, j)] = svg_text(fig)
             if c.envelope is not None:
-                figures.update(envelope_figure(r, c, drawn_limits(c, limits), options))
+                figures.update(envelope_figure(r, c, drawn_limits(c, limits), options, (i, j)))
     return render_html(report_json, figures)
 
 
 HTML_CLOUD_SAMPLES = 1000  # the HTML's clouds re-draw fewer samples than ``stabcheck plot`` (and rasterise them)
 
 
-def envelope_figure(result, condition_result, limits: dict, options: dict) -> dict:
-    """{envelope_figure_key: SVG, key + "::caption": caption}: a swept condition's loci or an uncertain one's
+def envelope_figure(result, condition_result, limits: dict, options: dict, at: tuple) -> dict:
+    """{envelope_figure_key(*at): SVG, envelope_caption_key(*at): caption}, ``at`` = (file index, condition
+    index): a swept condition's loci or an uncertain one's
     cloud (plots.envelope_figures.draw_envelope). A cloud's markers are rasterised inside the SVG (an embedded
     PNG, still inline: thousands of vector markers would make the page megabytes); the boundaries stay vector."""
     from stabcheck.plots.envelope_figures import draw_envelope
-    from stabcheck.report.html import envelope_figure_key
+    from stabcheck.report.html import envelope_caption_key, envelope_figure_key
 
     fig = new_figure((7.0, 4.0), dpi=options.get("dpi", 80))
     ax = fig.subplots()
@@ -87,5 +88,4 @@ def envelope_figure(result, condition_result, limits: dict, options: dict) -> di
         for collection in drawn["collections"].values():
             collection.set_rasterized(True)
     ax.set_title(f"{figure_title(result, condition_result)}\n{drawn['caption']}", fontsize=8)
-    key = envelope_figure_key(result.path, condition_result.analysis.condition.name)
-    return {key: svg_text(fig), f"{key}::caption": drawn["caption"]}
+    return {envelope_figure_key(*at): svg_text(fig), envelope_caption_key(*at): drawn["caption"]}

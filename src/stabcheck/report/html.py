@@ -37,14 +37,20 @@ figure { margin: 0.5em 0; } figure svg { max-width: 100%; height: auto; }
 """
 
 
-def figure_key(path: str, condition: str) -> str:
-    """The key of a condition's figure in ``render_html``'s ``figures``: "PATH::CONDITION NAME"."""
-    return f"{path}::{condition}"
+def figure_key(file_index: int, condition_index: int) -> tuple:
+    """The key of a condition's pole map in ``render_html``'s ``figures``: the file's index in the report and the
+    condition's index in the file (from 0, in the order checked), never a name, so no two conditions share one."""
+    return ("poles", file_index, condition_index)
 
 
-def envelope_figure_key(path: str, condition: str) -> str:
-    """The key of a swept or uncertain condition's loci or cloud in ``figures`` (its caption: key + "::caption")."""
-    return f"{figure_key(path, condition)}::envelope"
+def envelope_figure_key(file_index: int, condition_index: int) -> tuple:
+    """The key of a swept or uncertain condition's loci or cloud in ``figures``."""
+    return ("envelope", file_index, condition_index)
+
+
+def envelope_caption_key(file_index: int, condition_index: int) -> tuple:
+    """The key of the caption of that condition's loci or cloud in ``figures``."""
+    return ("caption", file_index, condition_index)
 
 
 def _e(value) -> str:
@@ -261,7 +267,7 @@ def _failed_points(condition: dict) -> str:
     )
 
 
-def _envelope(path: str | None, condition: dict, figures: dict) -> str:
+def _envelope(at: tuple, condition: dict, figures: dict) -> str:
     """A swept or uncertain condition's grid points (SPEC section 5): failed points, P(pass), worst cases, figure."""
     points = condition.get("points", [])
     failed = sum(p.get("passed") is False for p in points)
@@ -284,16 +290,15 @@ def _envelope(path: str | None, condition: dict, figures: dict) -> str:
     if uncertainty:
         parts += ["<h4>P(pass) per rule</h4>", _probability_table(condition)]
     parts += ["<h4>Worst cases</h4>", _worst_table(condition)]
-    name = condition.get("name")
-    key = envelope_figure_key(path, name) if path is not None and name is not None else None
-    svg = figures.get(key) if key is not None else None
+    svg = figures.get(envelope_figure_key(*at))
     if svg:
-        caption = figures.get(f"{key}::caption") or "envelope"
+        caption = figures.get(envelope_caption_key(*at)) or "envelope"
         parts.append(f'<figure class="envelope">{inline_svg(svg)}<figcaption>{_e(caption)}</figcaption></figure>')
     return "\n".join(p for p in parts if p)
 
 
-def _condition(path: str | None, condition: dict, figures: dict) -> str:
+def _condition(at: tuple, condition: dict, figures: dict) -> str:
+    """A condition's section; ``at``: (file index, condition index), the keys of its figures."""
     checks = condition.get("checks", [])
     failed = sum(c.get("passed") is False for c in checks)
     passed = sum(c.get("passed") is True for c in checks)
@@ -304,14 +309,13 @@ def _condition(path: str | None, condition: dict, figures: dict) -> str:
         f"{_e(flight.get('axes'))} axes: {passed} passed, {failed} failed</p>",
         "<h4>Checks</h4>",
         _checks_table(checks),
-        *([_envelope(path, condition, figures)] if "points" in condition else []),
+        *([_envelope(at, condition, figures)] if "points" in condition else []),
         "<h4>Modes</h4>",
         _modes_table(condition.get("modes", {})),
     ]
     for warning in condition.get("warnings", []):
         parts.append(f'<p class="warning">warning: {_e(warning)}</p>')
-    name = condition.get("name")
-    svg = figures.get(figure_key(path, name)) if path is not None and name is not None else None
+    svg = figures.get(figure_key(*at))
     if svg:
         caption = f"pole map: {_e(condition.get('name'))}"
         parts.append(f"<figure>{inline_svg(svg)}<figcaption>{caption}</figcaption></figure>")
@@ -319,7 +323,7 @@ def _condition(path: str | None, condition: dict, figures: dict) -> str:
     return "\n".join(parts)
 
 
-def _file(entry: dict, figures: dict) -> str:
+def _file(index: int, entry: dict, figures: dict) -> str:
     path = entry.get("path")
     parts = [
         f'<section class="file"><h2>{_verdict(entry.get("passed"))} {_e(entry.get("aircraft") or path)} — '
@@ -328,18 +332,19 @@ def _file(entry: dict, figures: dict) -> str:
     error = entry.get("error")
     if error:
         parts.append(f'<p class="verdict fail">could not be checked</p><pre>{_e(error.get("message"))}</pre>')
-    conditions = sorted(entry.get("conditions", []), key=lambda c: c.get("passed") is not False)
-    parts += [_condition(path, c, figures) for c in conditions]
+    conditions = sorted(enumerate(entry.get("conditions", [])), key=lambda ic: ic[1].get("passed") is not False)
+    parts += [_condition((index, i), c, figures) for i, c in conditions]
     parts.append("</section>")
     return "\n".join(parts)
 
 
-def render_html(report_json: dict, figures: dict[str, str], notice: str | None = None) -> str:
+def render_html(report_json: dict, figures: dict[tuple, str], notice: str | None = None) -> str:
     """One self-contained HTML page of a stabcheck JSON report (SPEC section 4.2).
 
-    ``figures``: figure_key(path, condition name) -> SVG text (matplotlib's ``savefig(format="svg")``),
+    ``figures``: figure_key(file index, condition index) -> SVG text (matplotlib's ``savefig(format="svg")``),
     inlined under that condition; for a swept or uncertain condition also envelope_figure_key(...) -> its loci
-    or cloud (and that key + "::caption" -> its caption), shown with its P(pass) and worst-case tables.
+    or cloud (and envelope_caption_key(...) -> its caption), shown with its P(pass) and worst-case tables.
+    The indices are those of ``report_json["files"]`` and each file's ``conditions``, from 0.
     Failing files and conditions, and failing checks, come first.
     ``notice``: a sentence shown under the summary (e.g. why there are no figures).
     """
@@ -354,7 +359,8 @@ def render_html(report_json: dict, figures: dict[str, str], notice: str | None =
         f"{len(unreadable)} could not be checked"
     )
     title = "stabcheck report" + (f" — {files[0].get('aircraft') or files[0].get('path')}" if len(files) == 1 else "")
-    body = "\n".join(_file(f, figures) for f in sorted(files, key=lambda f: f.get("passed") is not False))
+    ordered = sorted(enumerate(files), key=lambda item: item[1].get("passed") is not False)
+    body = "\n".join(_file(i, f, figures) for i, f in ordered)
     return (
         '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
         f"<title>{_e(title)}</title><style>{STYLE}</style></head><body>\n"

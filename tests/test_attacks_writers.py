@@ -302,3 +302,142 @@ def test_exported_script_runs_under_python_control_with_the_checks_roots(tmp_pat
     ]
     for (_, found), (_, expected) in zip(poles, reported, strict=True):
         assert_same(found, expected, tolerance=1e-8)
+
+
+# ---- item 7: CSV and JUnit stay well-formed whatever a name contains ----
+
+FORMULA_NAMES = {
+    "aircraft": '=HYPERLINK("http://x","y")\rpassed=false,"',
+    "first": "@SUM(A1)\nfile,aircraft\r",
+    "second": '-2+3, "quoted"\r\n\ttab',
+}
+
+
+def test_csv_parses_back_cell_by_cell_and_no_cell_is_a_formula(tmp_path, run_cli):
+    import csv
+    import io
+
+    from stabcheck.api import load
+
+    path = hostile_navion(tmp_path, FORMULA_NAMES)
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("stabcheck: 1\naircraft: =1+1\n")
+    result = run_cli("--format", "csv", path, bad)
+    assert result.exit_code == 2, result.stderr
+    # stdout_bytes: click's Result.stdout turns every CRLF into LF
+    rows = list(csv.reader(io.StringIO(result.stdout_bytes.decode("utf-8"), newline="")))
+    header, body = rows[0], rows[1:]
+    assert all(len(row) == len(header) for row in body)
+    records = [dict(zip(header, row, strict=True)) for row in body]
+    assert [r["file"] for r in records] == [str(path), str(path), str(bad)]  # the bad file has its own row
+    aircraft = load(path)
+    for record, condition in zip(records, aircraft.conditions, strict=False):
+        assert record["aircraft"] == "'" + aircraft.name and record["condition"] == "'" + condition.name
+        assert record["passed"] in ("true", "false")
+    assert records[2]["passed"] == "false" and str(bad) in records[2]["problem"]
+    for record in records:
+        for key, cell in record.items():
+            if cell[:1] in ("=", "+", "-", "@", "\t", "\r"):
+                float(cell)  # only a number may begin so
+            assert key in header
+
+
+@pytest.mark.parametrize(
+    ("text", "cell"),
+    [
+        ("=1+1", "'=1+1"),
+        ("+1", "+1"),
+        ("-0.5", "-0.5"),
+        ("-1e-3", "-1e-3"),
+        ("-inf", "-inf"),
+        ("-1+1", "'-1+1"),
+        ("@x", "'@x"),
+        ("\t1", "'\t1"),
+        ("\r1", "'\r1"),
+        ("a=1", "a=1"),
+        ("", ""),
+    ],
+)
+def test_spreadsheet_cell_neutralises_formulas_not_numbers(text, cell):
+    from stabcheck.text_safety import spreadsheet_cell
+
+    assert spreadsheet_cell(text) == cell
+
+
+def test_a_lone_cr_in_a_name_is_quoted_in_csv(tmp_path, run_cli):
+    import csv
+    import io
+
+    path = hostile_navion(tmp_path, {"aircraft": "a\rb", "first": "c\rd", "second": "e,f"})
+    text = run_cli("--format", "csv", path).stdout_bytes.decode("utf-8")
+    rows = list(csv.reader(io.StringIO(text, newline="")))
+    assert [row[1:3] for row in rows[1:]] == [["a\rb", "c\rd"], ["a\rb", "e,f"]]
+
+
+def test_junit_grid_point_cases_escape_names(tmp_path, run_cli):
+    """A swept condition whose name holds a control character XML forbids and a newline: the document parses
+    and every attribute is one line."""
+    import xml.etree.ElementTree as ET
+
+    source = (ROOT / "aircraft" / "navion-envelope.yaml").read_text()
+    assert "name: envelope" in source
+    path = tmp_path / "swept.yaml"
+    path.write_text(source.replace("name: envelope", 'name: "env\\x01\\x1b[31m\\nFORGED"', 1))
+    result = run_cli("--format", "junit", path)
+    assert result.exit_code in (0, 1), result.stderr
+    root = ET.fromstring(result.stdout.encode("utf-8"))
+    cases = root.findall(".//testcase")
+    assert len(cases) > 8  # the grid points' cases are there
+    for element in root.iter():
+        for value in element.attrib.values():
+            assert "\n" not in value and "\x1b" not in value and "\x01" not in value
+    assert any("\\n" in case.get("classname", "") for case in cases)
+
+
+def test_envelope_table_and_diff_table_escape_names(tmp_path, run_cli):
+    """A name holding a newline and an ANSI escape never starts a line of its own in the envelope table or the
+    diff table (a forged "every check passed" or CI command)."""
+    source = (ROOT / "aircraft" / "navion-envelope.yaml").read_text()
+    path = tmp_path / "swept.yaml"
+    path.write_text(source.replace("name: envelope", 'name: "env\\n::stop-commands::x\\x1b[2J"', 1))
+    table = run_cli(path)
+    assert table.exit_code in (0, 1), table.stderr
+    other = hostile_navion(tmp_path, {"aircraft": "n", "first": "a\n::error::forged", "second": "b\x1b[2J"})
+    changed = tmp_path / "changed.yaml"
+    changed.write_text(other.read_text().replace("V: 176.0", "V: 150.0"))
+    diff = run_cli("diff", other, changed)
+    assert diff.exit_code in (0, 1), diff.stderr
+    for text in (table.stdout, diff.stdout):
+        assert "\x1b" not in text
+        assert not any(line.startswith("::") for line in text.splitlines())
+
+
+# ---- item 12: HTML figures keyed by position, never by name ----
+
+
+def test_html_gives_each_condition_its_own_figure_whatever_the_names(tmp_path, run_cli):
+    """Two conditions of one name (different speeds, so different pole maps) and one named like another's
+    envelope key: each section inlines its own pole map, and the report does not crash."""
+    pytest.importorskip("matplotlib")
+    import re
+
+    head, condition = NAVION.read_text().split("conditions:\n")
+    speeds = ("176.0", "150.0", "120.0")
+    names = ("same", "same", "same::envelope")
+    blocks = [
+        condition.replace("name: sea level 176 ft/s", f"name: {n!r}").replace("V: 176.0", f"V: {v}")
+        for n, v in zip(names, speeds, strict=True)
+    ]
+    path = tmp_path / "twins.yaml"
+    path.write_text(head + "conditions:\n" + "".join(blocks))
+    out = tmp_path / "report.html"
+    result = run_cli("--format", "html", "-o", out, path)
+    assert result.exit_code in (0, 1), result.stderr
+    page = out.read_text()
+    sections = page.split('<section class="condition">')[1:]
+    assert len(sections) == 3
+    figures = [re.findall(r"<figure>(.*?)</figure>", s, re.S) for s in sections]
+    assert all(len(f) == 1 for f in figures)
+    assert len({f[0] for f in figures}) == 3  # three different pole maps
+    for section, v in zip(sections, ("176", "150", "120"), strict=True):
+        assert f"V {v}" in section

@@ -13,6 +13,8 @@ non-UTF-8 bytes into U+DC80..U+DCFF) or characters XML 1.0 cannot hold.
 - ``github_data`` / ``github_property``: GitHub's workflow-command escaping
   (``%`` ``%25``, CR ``%0D``, LF ``%0A``; in properties also ``:`` ``%3A`` and
   ``,`` ``%2C``) after ``printable`` for the other control characters.
+- ``spreadsheet_cell``: a CSV cell a spreadsheet never runs as a formula (OWASP, CSV injection): a
+  leading ``=``, ``+``, ``-``, ``@``, tab or CR gets a ``'`` before it, a number excepted.
 - ``json_safe``: every string in a JSON-ready value with lone surrogates escaped,
   so ``json.dumps(..., ensure_ascii=False)`` always encodes to valid UTF-8.
 """
@@ -29,6 +31,8 @@ _NAMED = {"\n": "\\n", "\r": "\\r", "\t": "\\t"}
 _UNSAFE = "[\x00-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069\ud800-\udfff]"
 _SURROGATE = "[\ud800-\udfff]"
 _NOT_XML = "[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]"
+_FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+_NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?inf|nan"
 
 
 @functools.cache
@@ -80,6 +84,15 @@ def github_data(text) -> str:
 def github_property(text) -> str:
     """A workflow-command property value (file, title): as ``github_data``, and ``:`` and ``,`` escaped."""
     return github_data(text).replace(":", "%3A").replace(",", "%2C")
+
+
+def spreadsheet_cell(text) -> str:
+    """``text`` as a CSV cell no spreadsheet evaluates: a ``'`` before a leading ``=``, ``+``, ``-``, ``@``, tab
+    or CR (OWASP's CSV-injection advice), unless the whole cell is a number (``-0.5``, ``-1e-3``, ``-inf``)."""
+    text = str(text)
+    if text.startswith(_FORMULA_START) and not _pattern(_NUMBER).fullmatch(text):
+        return "'" + text
+    return text
 
 
 def json_safe(value):

@@ -7,8 +7,10 @@ where a condition does not sweep it); per mode and quantity ``<mode>.<quantity>`
 natural_frequency, damping_ratio, period, time_to_half, time_to_double, time_constant and
 identification; per rule ``<rule>.passed``, ``<rule>.margin``, ``<rule>.p``, ``<rule>.p_low``,
 ``<rule>.p_high``, ``<rule>.worst_margin``, ``<rule>.worst_found_by``; then ``p_all`` and ``redrawn``.
-Booleans are ``true``/``false``, absent values empty. A file that could not be checked is one row with
-its error in ``problem``. Written with the standard library's csv module.
+Booleans are ``true``/``false``, absent values empty. A file that could not be checked (or whose check
+crashed) is one row with its error in ``problem``. Written with the standard library's csv module and its
+default ``\\r\\n`` line end, so a cell holding a comma, a quote, a LF or a lone CR is quoted; every text
+cell (names, paths, problems) goes through text_safety.spreadsheet_cell.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ import numpy as np
 from stabcheck.envelope.results import ALL_RULES
 from stabcheck.report.json_report import number
 from stabcheck.rules.base import FAIL, PASS
+from stabcheck.text_safety import spreadsheet_cell
 from stabcheck.vocabulary import ALL_MODE_NAMES
 
 HEAD = ("file", "aircraft", "condition", "point", "passed", "level", "problem", "failed_rules")
@@ -45,7 +48,7 @@ def _groups(results):
     condition without a sweep, else one part of the envelope's points (envelope.results.PointList or
     envelope.columns.GridColumns)."""
     for result in results:
-        if result.error is not None:
+        if result.error is not None or result.crash is not None:
             yield result, None, None
             continue
         for cond in result.conditions:
@@ -150,13 +153,13 @@ def _column_rows(result, cond, part, header: list[str]):
     columns = dict.fromkeys(header, empty)
     passed = part.passed().tolist()
     columns.update(
-        file=[result.path] * n,
-        aircraft=[result.aircraft.name] * n,
-        condition=[cond.name] * n,
-        point=part.point_names(),
+        file=[spreadsheet_cell(result.path)] * n,
+        aircraft=[spreadsheet_cell(result.aircraft.name)] * n,
+        condition=[spreadsheet_cell(cond.name)] * n,
+        point=[spreadsheet_cell(name) for name in part.point_names()],
         passed=["true" if p else "false" for p in passed],
         level=["" if v is None else str(v) for v in part.levels()],
-        problem=[part.problems.get(i, "") for i in range(n)],
+        problem=[spreadsheet_cell(part.problems.get(i, "")) for i in range(n)],
         failed_rules=[" ".join(r) for r in part.failed_rules()],
     )
     for j, path in enumerate(part.names):
@@ -186,12 +189,13 @@ def write(results, sink) -> None:
     groups = list(_groups(results))
     header = _header(groups)
     buffer = io.StringIO()
-    writer = csv.writer(buffer, lineterminator="\n")
-    writer.writerow(header)
+    writer = csv.writer(buffer)  # the default "\r\n" terminator: a cell holding a lone CR is quoted too
+    writer.writerow([spreadsheet_cell(h) for h in header])
     for result, cond, part in groups:
         if cond is None:
             row = dict.fromkeys(header, "")
-            row.update(file=result.path, aircraft="", passed="false", problem=str(result.error).splitlines()[0])
+            problem = str(result.error) if result.error is not None else f"internal error: {result.crash}"
+            row.update(file=spreadsheet_cell(result.path), passed="false", problem=spreadsheet_cell(problem))
             writer.writerow(row.values())
         elif _columnar(part):
             writer.writerows(_column_rows(result, cond, part, header))
@@ -207,14 +211,14 @@ def write(results, sink) -> None:
 
 def _record_row(result, cond, record: dict, header: list[str]):
     row = dict.fromkeys(header, "")
-    row["file"] = result.path
     row.update(
-        aircraft=result.aircraft.name,
-        condition=cond.name,
-        point=record["name"],
+        file=spreadsheet_cell(result.path),
+        aircraft=spreadsheet_cell(result.aircraft.name),
+        condition=spreadsheet_cell(cond.name),
+        point=spreadsheet_cell(record["name"]),
         passed=_cell(record["passed"]),
         level=_cell(record["level"]),
-        problem=_cell(record["problem"]),
+        problem=spreadsheet_cell(_cell(record["problem"])),
         failed_rules=" ".join(record["failed"]),
         redrawn=_cell(record["redrawn"]),
     )

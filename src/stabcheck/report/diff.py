@@ -183,11 +183,11 @@ def _level(level) -> str:
 
 def render_table(diff: Diff) -> str:
     """Plain text for a terminal or a CI log, within 80 columns; names and messages through text_safety.printable."""
-    text = _render_table(diff)
-    return "\n".join(printable(line) for line in text.split("\n"))
+    return "".join(printable(line) + "\n" for line in _table_lines(diff))
 
 
-def _render_table(diff: Diff) -> str:
+def _table_lines(diff: Diff) -> list[str]:
+    """The table's lines, each escaped whole by render_table: a name's own newline stays inside its line."""
     lines = [f"stabcheck diff: {diff.old_path} -> {diff.new_path} (profile {diff.profile})"]
     for path, _text in diff.errors:
         lines.append(f"cannot compare: {path} could not be checked (see stderr)")
@@ -223,7 +223,7 @@ def _render_table(diff: Diff) -> str:
     for name in diff.unmatched_new:
         lines.append(f"only in {diff.new_path}: condition {name!r}")
     lines += ["", _summary(diff)]
-    return "\n".join(lines) + "\n"
+    return lines
 
 
 def _summary(diff: Diff) -> str:

@@ -82,15 +82,15 @@ def _points(suite: ET.Element, result, condition, envelope, counts: dict) -> Non
     for point in envelope.points:
         where = values_text(point.values) or "nominal"
         for rule, (passed, message) in rule_outcomes(point).items():
-            case = ET.SubElement(suite, "testcase", classname=classname, name=f"{rule} [{where}]", file=result.path)
+            case = _element(suite, "testcase", classname=classname, name=f"{rule} [{where}]", file=result.path)
             if condition.line is not None:
                 case.set("line", str(condition.line))
             counts["tests"] += 1
             if passed is False:
-                ET.SubElement(case, "failure", message=message, type=rule).text = f"{point.name}: {message}"
+                _element(case, "failure", f"{point.name}: {message}", message=message, type=rule)
                 counts["failures"] += 1
             elif passed is None:
-                ET.SubElement(case, "skipped", message=message)
+                _element(case, "skipped", message=message)
                 counts["skipped"] += 1
 
 

@@ -14,6 +14,7 @@ from rich.table import Table
 from rich.text import Text
 
 from stabcheck.envelope.results import ALL_RULES
+from stabcheck.text_safety import printable
 from stabcheck.vocabulary import DUTCH_ROLL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
 
 
@@ -42,7 +43,7 @@ def _spiral(point) -> str:
 
 def _verdict(point) -> Text:
     if point.problem is not None:
-        return Text(f"FAIL {point.problem}", style="bold red")
+        return Text(f"FAIL {printable(point.problem)}", style="bold red")
     failed = point.failed_rules
     text = "" if not point.probability else f"P {fmt(point.probability[ALL_RULES].p)} "
     if not failed:
@@ -79,9 +80,10 @@ def worst_lines(envelope) -> list[Text]:
     for rule, (point, check) in envelope.worst_points().items():
         word = "PASS" if check.passed else "FAIL"
         where = " ".join(f"{k}={v:g}" for k, v in point.values.items())
+        margin = margin_text(check.margin, check.margin_unit)
         out.append(
             Text(
-                f"worst {rule} at {where}: {word}, {margin_text(check.margin, check.margin_unit)} ({check.message})",
+                f"worst {rule} at {where}: {word}, {margin} ({printable(check.message)})",
                 style="green" if check.passed else "bold red",
             )
         )
@@ -116,7 +118,7 @@ def render(cond, console) -> None:
     """The envelope part of one condition's table, on ``console``."""
     envelope = cond.envelope
     count = len(envelope.points)
-    head = f"{cond.name}: {count} grid point{'s' if count != 1 else ''}"
+    head = f"{printable(cond.name)}: {count} grid point{'s' if count != 1 else ''}"
     if envelope.parameters:
         head += f", {envelope.samples} samples each (seed {envelope.seed}) of {', '.join(envelope.parameters)}"
     console.print(Text(head, style="bold cyan"))
@@ -137,9 +139,9 @@ def render(cond, console) -> None:
             console.print(Text("worst case not searched (--worst-case)", style="dim"))
     for point in envelope.points:
         if point.problem is not None and not envelope.axes:
-            console.print(Text(f"FAIL {point.name}: {point.problem}", style="bold red"))
+            console.print(Text(f"FAIL {printable(point.name)}: {printable(point.problem)}", style="bold red"))
     if envelope.warning:
-        console.print(Text(f"warning: {envelope.warning}", style="yellow"))
+        console.print(Text(f"warning: {printable(envelope.warning)}", style="yellow"))
     failed = len(envelope.failed_points)
-    verdict = f"{cond.name}: {count - failed} of {count} grid point{'s' if count != 1 else ''} passed"
+    verdict = f"{printable(cond.name)}: {count - failed} of {count} grid point{'s' if count != 1 else ''} passed"
     console.print(Text(verdict, style="green" if not failed else "bold red"))

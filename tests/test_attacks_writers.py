@@ -441,3 +441,94 @@ def test_html_gives_each_condition_its_own_figure_whatever_the_names(tmp_path, r
     assert len({f[0] for f in figures}) == 3  # three different pole maps
     for section, v in zip(sections, ("176", "150", "120"), strict=True):
         assert f"V {v}" in section
+
+
+# ---- item 11: AVL files as they come ----
+
+AVL = ROOT / "aircraft" / "avl"
+
+
+def avl_copy(tmp_path, mass_text=None, st_text=None):
+    """The shipped AVL example copied into tmp_path, with the .mass or .st text replaced."""
+    for name in ("navion-avl.yaml", "navion.mass", "navion.st"):
+        (tmp_path / name).write_text((AVL / name).read_text())
+    if mass_text is not None:
+        (tmp_path / "navion.mass").write_text(mass_text)
+    if st_text is not None:
+        (tmp_path / "navion.st").write_text(st_text)
+    return tmp_path / "navion-avl.yaml"
+
+
+def test_a_mass_file_without_unit_lines_is_read_with_avls_defaults_and_a_warning(tmp_path):
+    """No Lunit, Munit, Tunit: AVL's 1.0 of each, read as 1 m, 1 kg, 1 s; the SI totals are the file's
+    numbers, and a warning names each assumption."""
+    from stabcheck.io.avl import read_mass
+
+    mass = read_mass("g = 9.81\n1000 0.5 0 0 100 200 300\n200 -2.0 0 0\n", "plain.mass")
+    cg = (1000 * 0.5 + 200 * -2.0) / 1200
+    assert mass.mass == 1200 and mass.cg[0] == pytest.approx(cg)
+    assert mass.Iyy == pytest.approx(200 + 1000 * (0.5 - cg) ** 2 + 200 * (-2.0 - cg) ** 2)
+    assert mass.g == pytest.approx(9.81) and mass.length_unit == 1.0 and mass.mass_unit == 1.0
+    assert len(mass.warnings) == 3
+    for key, meaning in (("Lunit", "1 m"), ("Munit", "1 kg"), ("Tunit", "1 s")):
+        assert any(f"no {key} line" in w and f"default {key} = 1.0, taken as {meaning}" in w for w in mass.warnings)
+    assert read_mass("Lunit = 1 m\nMunit = 1 kg\nTunit = 1 s\n1 0 0 0\n", "x.mass").warnings == ()
+
+
+def test_a_condition_shows_the_mass_files_unit_assumption(tmp_path, run_cli):
+    text = (AVL / "navion.mass").read_text()
+    for line in ("Lunit = 1.0 ft\n", "Munit = 1.0 slug\n"):
+        assert line in text
+        text = text.replace(line, "")
+    import json
+
+    result = run_cli("--format", "json", avl_copy(tmp_path, mass_text=text))
+    assert result.exit_code in (0, 1), result.stderr
+    warnings = json.dumps(json.loads(result.stdout)["files"][0]["conditions"][0]["warnings"])
+    assert "no Lunit line" in warnings and "no Munit line" in warnings and "Tunit" not in warnings
+
+
+def test_notes_after_avls_output_are_not_read_and_a_warning_says_so(tmp_path, run_cli):
+    """The user's notes after the spiral line (AVL's last line) hold name = value pairs that would be read as a
+    second run case (Alpha twice) or as derivatives; they are not read, and the check equals the shipped one."""
+    import json
+
+    st = (AVL / "navion.st").read_text()
+    notes = "\n\nMy notes, 2026-12-21:\n  Alpha =  9.0   (try this next)\n  Cnb = 0.5 if the fin is enlarged\n"
+    path = avl_copy(tmp_path, st_text=st + notes)
+    from stabcheck.io.avl import read_st
+
+    read = read_st(st + notes, "navion.st")
+    assert read.values == read_st(st, "navion.st").values
+    assert len(read.warnings) == 1 and "is not read" in read.warnings[0]
+    line = len(st.splitlines()) + 3  # the first non-blank line of the notes
+    assert read.warnings[0].startswith(f"navion.st:{line}: ")
+    noted = run_cli("--format", "json", path)
+    shipped = run_cli("--format", "json", AVL / "navion-avl.yaml")
+    assert noted.exit_code == shipped.exit_code == 0, noted.stderr
+    a, b = json.loads(noted.stdout)["files"][0], json.loads(shipped.stdout)["files"][0]
+    assert a["conditions"][0]["modes"] == b["conditions"][0]["modes"]
+    assert any("is not read" in w for w in json.dumps(a["conditions"][0]["warnings"]).split("\\n"))
+
+
+def test_the_avl_readers_stay_within_the_complexity_limit():
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "ruff",
+            "check",
+            "--select",
+            "C901",
+            "--config",
+            "lint.mccabe.max-complexity=15",
+            str(ROOT / "src" / "stabcheck" / "io" / "avl"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+    )
+    if "No module named ruff" in result.stderr:
+        pytest.skip("ruff is not installed")
+    assert result.returncode == 0, result.stdout

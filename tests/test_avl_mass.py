@@ -116,7 +116,6 @@ def test_inertia_in_stability_axes():
         ("Lunit = 1 m\nMunit = 1 kg\n1 2 3\n", 3, "expected 4 to 10 numbers"),
         ("Lunit = 1 m\nMunit = 1 kg\nLumit = 2 m\n1 0 0 0\n", 3, "unknown parameter 'Lumit'"),
         ("Lunit = 1 furlong\nMunit = 1 kg\n1 0 0 0\n", 1, "Lunit: expected a unit name"),
-        ("Munit = 1 kg\n1 0 0 0\n", None, "missing Lunit"),
         ("Lunit = 1 m\nMunit = 1 kg\n* 1 2 y\n1 0 0 0\n", 3, "expected a number, found 'y'"),
         ("Lunit = 1 m\nMunit = 1 kg\n# nothing\n", None, "no mass rows"),
         ("Lunit = 1 m\nMunit = 1 kg\n-1 0 0 0\n", None, "total mass is -1"),

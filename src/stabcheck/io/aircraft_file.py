@@ -271,6 +271,7 @@ def _condition(check: Checker, item, index: int, units: str, ref: dict, base_mas
         "paths": {**where, "V": path + ("V",), "rho": density_path, "altitude": density_path, "CL": path + ("CL",)},
     }
     warnings = plausibility.condition_warnings(path, units, values, block, written, check.document.mark)
+    warnings += avl_links.file_warnings(st, layers, path)
     return FlightCondition(
         name=name,
         V=V,

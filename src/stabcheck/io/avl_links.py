@@ -136,3 +136,16 @@ def summary_of(st, layers: list) -> dict:
         "spiral_ratio": st.spiral_ratio,
         "controls": st.controls,
     }
+
+
+def file_warnings(st, layers: list, path: tuple) -> tuple:
+    """InputWarning for each assumption the AVL readers made (a .mass file's missing unit line, notes after a
+    .st file's output), at the condition's ``avl`` key and each mass block's ``avl`` key."""
+    from stabcheck.model import InputWarning
+
+    found = [] if st is None else [InputWarning(w, path + ("avl",)) for w in st.warnings]
+    for layer, layer_path in layers:
+        file = layer.get("avl")
+        if file is not None:
+            found += [InputWarning(w, layer_path + ("avl",)) for w in file.warnings]
+    return tuple(found)

@@ -38,7 +38,8 @@ class MassFile:
     parallel to AVL's x axis. ``Ixz`` is the file's ``E`` (x forward, z down) with
     its sign unchanged; ``Ixy`` and ``Iyz`` are AVL's, whose sign flips in those axes
     (see read_mass). ``length_unit``, ``mass_unit`` [m, kg]: one Lunit, one Munit;
-    ``g`` [m/s^2] and ``rho`` [kg/m^3] when the file gives them; ``items`` the number of rows.
+    ``g`` [m/s^2] and ``rho`` [kg/m^3] when the file gives them; ``items`` the number of rows;
+    ``warnings``: one line per assumption made (a unit line missing: AVL's default 1.0, read as SI).
     """
 
     filename: str
@@ -55,6 +56,7 @@ class MassFile:
     g: float | None = None
     rho: float | None = None
     items: int = 0
+    warnings: tuple = ()
 
     def imperial(self) -> dict:
         """m [slug], cg [ft], A B C E [slug ft^2]: the mass block of a ``units: imperial`` file."""
@@ -88,8 +90,8 @@ def read_mass(text: str, filename: str) -> MassFile:
     """Parse an AVL ``.mass`` file and sum its items about the total c.g.
 
     Lines: comments (``#``, ``!``); ``Lunit = 0.0254 m``, ``Munit = 0.4536 kg``,
-    ``Tunit = 1.0 s`` (number and unit name, both required for Lunit and Munit so
-    the totals can be given in SI); ``g = 9.81`` and ``rho = 1.225`` in the named
+    ``Tunit = 1.0 s`` (number and unit name; a missing line is AVL's default 1.0,
+    read as 1 m, 1 kg, 1 s, with a warning naming the assumption); ``g = 9.81`` and ``rho = 1.225`` in the named
     units; a multiplier line ``* f1 f2 ...`` and an adder line ``+ a1 a2 ...`` that
     apply to every later row (value = f v + a; absent entries keep their previous
     factor, a row's absent values are 0 before it); one row per item,
@@ -129,41 +131,18 @@ def read_mass(text: str, filename: str) -> MassFile:
                 if not 1 <= len(values) <= 10:
                     fail(f"expected 1 to 10 numbers after '{line[0]}', found {len(values)}", number)
                 (factors if line[0] == "*" else adders)[: len(values)] = values[:10]
-            continue
-        if "=" in line:
-            key, _, rest = line.partition("=")
-            key, words = key.strip(), rest.split("!")[0].split("#")[0].split()
-            if key not in (*_UNIT_LINES, "g", "rho"):
-                fail(f"unknown parameter {key!r}; expected one of Lunit, Munit, Tunit, g, rho", number, offset + 1)
+        elif "=" in line:
+            _parameter(line, number, offset, units, constants, fail)
+        else:
+            values = _floats(re.split(r"[!#]", line, maxsplit=1)[0], offset, number, fail)
+            if values is None:
                 continue
-            value = parse_number(words[0]) if words else None
-            if value is None or value <= 0:
-                fail(f"{key}: expected a positive number, found {words[0] if words else 'nothing'!r}", number)
-            elif key in _UNIT_LINES:
-                name = " ".join(words[1:])
-                if name not in _UNIT_LINES[key]:
-                    fail(
-                        f"{key}: expected a unit name after the number ({', '.join(_UNIT_LINES[key])}), "
-                        f"found {name or 'none'!r}",
-                        number,
-                    )
-                else:
-                    units[key] = (value, _UNIT_LINES[key][name])
-            else:
-                constants[key] = value
-            continue
-        values = _floats(re.split(r"[!#]", line, maxsplit=1)[0], offset, number, fail)
-        if values is None:
-            continue
-        if not 4 <= len(values) <= 10:
-            fail(f"expected 4 to 10 numbers (mass x y z [Ixx Iyy Izz [Ixy Ixz Iyz]]), found {len(values)}", number)
-            continue
-        values += [0.0] * (10 - len(values))
-        rows.append([f * v + a for f, v, a in zip(factors, values, adders, strict=True)])
+            if not 4 <= len(values) <= 10:
+                fail(f"expected 4 to 10 numbers (mass x y z [Ixx Iyy Izz [Ixy Ixz Iyz]]), found {len(values)}", number)
+                continue
+            values += [0.0] * (10 - len(values))
+            rows.append([f * v + a for f, v, a in zip(factors, values, adders, strict=True)])
 
-    for key, example in (("Lunit", "Lunit = 0.0254 m"), ("Munit", "Munit = 0.4536 kg")):
-        if key not in units and not any(key in p.message for p in problems):
-            fail(f"missing {key}: the units of the file's lengths and masses are needed (e.g. '{example}')", None)
     if not rows and not problems:
         fail("no mass rows (mass x y z [Ixx Iyy Izz [Ixy Ixz Iyz]])", None)
     total = sum(r[0] for r in rows)
@@ -171,7 +150,50 @@ def read_mass(text: str, filename: str) -> MassFile:
         fail(f"the total mass is {total:g}: expected a positive number", None)
     if problems:
         raise AvlError(filename, problems)
+    warnings = tuple(
+        f"{filename}: no {key} line: read with AVL's default {key} = 1.0, taken as {meaning} "
+        f"(add e.g. '{example}' if the file's numbers are in other units)"
+        for key, meaning, example in DEFAULT_UNITS
+        if key not in units and (key != "Tunit" or "g" in constants)  # Tunit scales only g
+    )
+    return _totals(filename, rows, units, constants, warnings)
 
+
+# AVL's defaults for a .mass file without a unit line (Lunit, Munit, Tunit = 1.0): read as SI.
+DEFAULT_UNITS = (
+    ("Lunit", "1 m", "Lunit = 0.0254 m"),
+    ("Munit", "1 kg", "Munit = 0.4536 kg"),
+    ("Tunit", "1 s", "Tunit = 1.0 s"),
+)
+
+
+def _parameter(line: str, number: int, offset: int, units: dict, constants: dict, fail) -> None:
+    """A ``key = value [unit]`` line into ``units`` (Lunit, Munit, Tunit: (value, unit in SI)) or ``constants``."""
+    key, _, rest = line.partition("=")
+    key, words = key.strip(), rest.split("!")[0].split("#")[0].split()
+    if key not in (*_UNIT_LINES, "g", "rho"):
+        fail(f"unknown parameter {key!r}; expected one of Lunit, Munit, Tunit, g, rho", number, offset + 1)
+        return
+    value = parse_number(words[0]) if words else None
+    if value is None or value <= 0:
+        fail(f"{key}: expected a positive number, found {words[0] if words else 'nothing'!r}", number)
+    elif key in _UNIT_LINES:
+        name = " ".join(words[1:])
+        if name not in _UNIT_LINES[key]:
+            fail(
+                f"{key}: expected a unit name after the number ({', '.join(_UNIT_LINES[key])}), "
+                f"found {name or 'none'!r}",
+                number,
+            )
+        else:
+            units[key] = (value, _UNIT_LINES[key][name])
+    else:
+        constants[key] = value
+
+
+def _totals(filename: str, rows: list, units: dict, constants: dict, warnings: tuple) -> MassFile:
+    """The MassFile of the rows (in the file's units): totals about the c.g., converted to SI."""
+    total = sum(r[0] for r in rows)
     cg = [sum(r[0] * r[k] for r in rows) / total for k in (1, 2, 3)]
     d = [[r[k] - cg[k - 1] for k in (1, 2, 3)] for r in rows]
     ixx = sum(r[4] + r[0] * (dy * dy + dz * dz) for r, (_, dy, dz) in zip(rows, d, strict=True))
@@ -180,7 +202,7 @@ def read_mass(text: str, filename: str) -> MassFile:
     ixy = sum(r[7] + r[0] * dx * dy for r, (dx, dy, _) in zip(rows, d, strict=True))
     ixz = sum(r[8] + r[0] * dx * dz for r, (dx, _, dz) in zip(rows, d, strict=True))
     iyz = sum(r[9] + r[0] * dy * dz for r, (_, dy, dz) in zip(rows, d, strict=True))
-    (l_value, l_si), (m_value, m_si) = units["Lunit"], units["Munit"]
+    (l_value, l_si), (m_value, m_si) = units.get("Lunit", (1.0, 1.0)), units.get("Munit", (1.0, 1.0))
     _, t_si = units.get("Tunit", (1.0, 1.0))
     length, mass = l_value * l_si, m_value * m_si
     inertia = mass * length * length
@@ -201,6 +223,7 @@ def read_mass(text: str, filename: str) -> MassFile:
         g=g,
         rho=rho,
         items=len(rows),
+        warnings=warnings,
     )
 
 

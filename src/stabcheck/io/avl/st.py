@@ -57,7 +57,8 @@ class StFile:
     ``reference_point`` Xref, Yref, Zref [Lunit, AVL axes], about which the moments
     are taken (it should be the c.g.); ``controls`` name -> {CL, CY, Cl, Cm, Cn, CD,
     CDff, e: derivative per degree of deflection}; ``values`` every ``name = value``
-    of the file under AVL's name, ``lines`` the line of each.
+    of the file under AVL's name, ``lines`` the line of each; ``warnings`` one line per
+    assumption made (text after AVL's output, not read).
     """
 
     filename: str
@@ -73,6 +74,7 @@ class StFile:
     span_efficiency: float | None = None
     values: dict = field(default_factory=dict)
     lines: dict = field(default_factory=dict)
+    warnings: tuple = ()
 
 
 def read_st(text: str, filename: str) -> StFile:
@@ -81,7 +83,9 @@ def read_st(text: str, filename: str) -> StFile:
     Tolerates the layouts of AVL 3.2x to 3.4x: with or without the CD rows, the
     ``e =`` and ``Neutral point  Xnp =`` lines, the spiral line ``Clb Cnr / Clr Cnb =``,
     control columns (``CLd01 ...``, named by the column header ``elevator d01``),
-    primed names (``Cl'b``) and negative numbers glued to ``=``. Raises AvlError.
+    primed names (``Cl'b``) and negative numbers glued to ``=``. AVL's output ends with
+    the spiral line: the user's own notes after it are not read (a warning says so).
+    Raises AvlError.
     """
     problems: list[Problem] = []
     header: dict = {}
@@ -95,7 +99,8 @@ def read_st(text: str, filename: str) -> StFile:
     def fail(message: str, line: int | None, column: int | None = None) -> None:
         problems.append(Problem(message, (), line, column, filename))
 
-    for number, raw in enumerate(text.splitlines(), 1):
+    avl_lines, warnings = _avl_output(text, filename)
+    for number, raw in enumerate(avl_lines, 1):
         line = raw.strip()
         lowered = line.lower()
         if not line or line.startswith(("#", "---")):
@@ -125,41 +130,19 @@ def read_st(text: str, filename: str) -> StFile:
             extra["spiral_stability"] = (spiral.group("value"), number, spiral.start("value") + 1)
             continue
         if section == "stability" and "=" not in line:
-            tokens = line.split()
-            step = 1 if tokens and _SLOT.match(tokens[0]) else -1  # "d01 flap ..." or "flap d01 ..."
-            for i, token in enumerate(tokens):
-                j = i + step
-                if _SLOT.match(token) and 0 <= j < len(tokens) and not _SLOT.match(tokens[j]):
-                    slot_names[token] = tokens[j]
-            continue
-        if section == "after":
-            continue
-        target = derivatives if section == "stability" else header
-        for match in _PAIR.finditer(raw):
-            name = match.group("name")
-            if target is derivatives:
-                name = name.replace("'", "")
-            column = match.start("value") + 1
-            value = parse_number(match.group("value"))
-            if value is None:
-                fail(
-                    f"expected a finite number after '{match.group('name')} =', found {match.group('value')!r}",
-                    number,
-                    column,
-                )
-                invalid.add(name)
-                continue
-            if name in target:
-                fail(
-                    f"{name} is given twice (lines {lines[name]} and {number}): the file holds more than one "
-                    "run case; write one run case per .st file",
-                    number,
-                    match.start("name") + 1,
-                )
-                continue
-            target[name] = value
-            lines[name] = number
+            slot_names.update(_slot_names(line))
+        elif section != "after":
+            target = derivatives if section == "stability" else header
+            _pairs(raw, number, target, target is derivatives, lines, invalid, fail)
 
+    spiral_ratio = _completeness(section, header, derivatives, invalid, extra, fail)
+    if problems:
+        raise AvlError(filename, problems)
+    return _st_file(filename, header, derivatives, slot_names, spiral_ratio, lines, warnings)
+
+
+def _completeness(section, header: dict, derivatives: dict, invalid: set, extra: dict, fail) -> float | None:
+    """Problems for a missing section or value and a bad spiral line; the spiral ratio (None if not given)."""
     if section in (None, "body"):
         fail(
             "no 'Stability-axis derivatives...' section: expected the output of AVL's ST command "
@@ -177,9 +160,70 @@ def read_st(text: str, filename: str) -> StFile:
         spiral_ratio = parse_number(text_value)
         if spiral_ratio is None and text_value.strip("*"):
             fail(f"expected a finite number after 'Clb Cnr / Clr Cnb =', found {text_value!r}", number, column)
-    if problems:
-        raise AvlError(filename, problems)
+    return spiral_ratio
 
+
+def _avl_output(text: str, filename: str) -> tuple[list[str], tuple]:
+    """The lines of AVL's output, up to its last line (the spiral line ``Clb Cnr / Clr Cnb = ...``), and a
+    warning when the user's own text follows it (not read: a note may hold ``name = value`` pairs). Text after
+    it that holds another AVL output (a second run case) is read, so that read_st refuses the file."""
+    lines = text.splitlines()
+    end = next((i for i, raw in enumerate(lines) if _SPIRAL.search(raw)), None)
+    if end is None:
+        return lines, ()
+    after = next((i for i in range(end + 1, len(lines)) if lines[i].strip()), None)
+    if after is None:
+        return lines, ()
+    rest = "\n".join(lines[after:]).lower()
+    if "axis derivatives" in rest or "vortex lattice output" in rest:  # a second run case: read, and refused
+        return lines, ()
+    warning = (
+        f"{filename}:{after + 1}: the text from line {after + 1} on follows AVL's output (which ends with the "
+        f"spiral line, line {end + 1}) and is not read"
+    )
+    return lines[: end + 1], (warning,)
+
+
+def _slot_names(line: str) -> dict:
+    """{slot: control name} of a control-column header line: "d01 flap ..." or "flap d01 ..."."""
+    tokens = line.split()
+    step = 1 if tokens and _SLOT.match(tokens[0]) else -1
+    names = {}
+    for i, token in enumerate(tokens):
+        j = i + step
+        if _SLOT.match(token) and 0 <= j < len(tokens) and not _SLOT.match(tokens[j]):
+            names[token] = tokens[j]
+    return names
+
+
+def _pairs(raw: str, number: int, target: dict, primed: bool, lines: dict, invalid: set, fail) -> None:
+    """Every ``name = value`` of one line into ``target`` (``primed``: ``Cl'b`` read as ``Clb``)."""
+    for match in _PAIR.finditer(raw):
+        name = match.group("name")
+        if primed:
+            name = name.replace("'", "")
+        value = parse_number(match.group("value"))
+        if value is None:
+            fail(
+                f"expected a finite number after '{match.group('name')} =', found {match.group('value')!r}",
+                number,
+                match.start("value") + 1,
+            )
+            invalid.add(name)
+        elif name in target:
+            fail(
+                f"{name} is given twice (lines {lines[name]} and {number}): the file holds more than one "
+                "run case; write one run case per .st file",
+                number,
+                match.start("name") + 1,
+            )
+        else:
+            target[name] = value
+            lines[name] = number
+
+
+def _st_file(filename, header, derivatives, slot_names, spiral_ratio, lines, warnings) -> StFile:
+    """The StFile of a file read without problems."""
     coefficients = {key: derivatives[name] for name, key in COEFFICIENT_NAMES.items() if name in derivatives}
     coefficients["CD"] = header["CDtot"]
     controls: dict = {}
@@ -202,6 +246,7 @@ def read_st(text: str, filename: str) -> StFile:
         span_efficiency=header.get("e"),
         values={**header, **derivatives},
         lines=lines,
+        warnings=warnings,
     )
 
 

@@ -243,6 +243,7 @@ def _condition(check: Checker, item, index: int, units: str, ref: dict, base_mas
     }
     values["paths"]["altitude"] = values["paths"]["rho"]
     warnings = plausibility.condition_warnings(path, units, values, block, written, check.document.mark)
+    warnings += avl_links.file_warnings(st, layers, path)
     return FlightCondition(
         name=air["name"],
         V=one["V"],

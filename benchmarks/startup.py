@@ -24,17 +24,11 @@ COMMANDS = {
     'python -c "import numpy"': [sys.executable, "-c", "import numpy"],
     'python -c "import numpy, yaml"': [sys.executable, "-c", "import numpy, yaml"],
     f"stabcheck --format json {FILE}": [sys.executable, "-m", "stabcheck", "--format", "json", FILE],
-    f"stabcheck check --format json {FILE} (through click)": [
-        sys.executable,
-        "-m",
-        "stabcheck",
-        "check",
-        "--format",
-        "json",
-        FILE,
-    ],
+    f"stabcheck {FILE} (the table, with rich)": [sys.executable, "-m", "stabcheck", FILE],
 }
 FLOOR = 'python -c "import numpy"'
+# Issue 21's limits, as ratios to FLOOR.
+LIMITS = {f"stabcheck --format json {FILE}": 2.0, f"stabcheck {FILE} (the table, with rich)": 2.5}
 
 
 def seconds(command: list[str]) -> float:
@@ -60,7 +54,8 @@ def main() -> None:
     )
     for name, values in times.items():
         ratio = statistics.median(t / floor for t, floor in zip(values, times[FLOOR], strict=True))
-        print(f"  {name}: {statistics.median(values) * 1e3:.0f} ms, {ratio:.2f}x import numpy")
+        limit = f" (limit {LIMITS[name]:.1f}x)" if name in LIMITS else ""
+        print(f"  {name}: {statistics.median(values) * 1e3:.0f} ms, {ratio:.2f}x import numpy{limit}")
 
 
 if __name__ == "__main__":

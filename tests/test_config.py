@@ -23,7 +23,6 @@ def project(tmp_path):
 
 
 def rules_in(result) -> dict:
-    import json
 
     checks = json.loads(result.stdout)["files"][0]["conditions"][0]["checks"]
     return {c["rule"]: c for c in checks}
@@ -56,28 +55,14 @@ def _typed(value):
     return (type(value).__name__, value)
 
 
-def profiles_json_text() -> str:
-    """data/profiles.json as it must be: the YAML 1.2 reading of data/profiles.yaml, as JSON."""
-    from stabcheck.io.yaml12 import load
-
-    return json.dumps(load(config._profiles_text()).data, indent=1, ensure_ascii=False) + "\n"
-
-
-def write_profiles_json() -> None:
-    """After editing data/profiles.yaml: PYTHONPATH=src python -c
-    'from tests.test_config import write_profiles_json; write_profiles_json()'"""
-    (config.DATA / "profiles.json").write_text(profiles_json_text(), "utf-8")
-
-
 def test_shipped_defaults_are_the_yaml_1_2_reading_of_profiles_yaml():
-    """config._defaults reads data/profiles.json; it must hold what the project's YAML 1.2 loader reads from
-    data/profiles.yaml, value and type, or a limit could change silently. On failure, write it again with
-    tests.test_config.write_profiles_json (its docstring)."""
+    """config._defaults reads data/profiles.yaml with PyYAML's safe loader (YAML 1.1); it must get what the
+    project's YAML 1.2 loader reads, value and type (a limit written ``1e6`` would be text to the safe loader),
+    or a limit could change silently."""
     from stabcheck.io.yaml12 import load
 
     shipped = config._defaults().data
-    assert _typed(shipped) == _typed(load(config._profiles_text()).data), write_profiles_json.__doc__
-    assert (config.DATA / "profiles.json").read_text("utf-8") == profiles_json_text(), write_profiles_json.__doc__
+    assert _typed(shipped) == _typed(load(config._profiles_text()).data)
     assert shipped["rules"]["short-period-period"]["limit"] == 1.25 and shipped["profiles"]["notes"]
 
 
@@ -163,7 +148,6 @@ def test_class_and_category_from_the_command_line(tmp_path, run_cli):
         "--profile", "mil-f-8785c", "--class", "I", "--category", "B", "--format", "json", tmp_path / "navion.yaml"
     )
     assert result.exit_code == 0, result.stderr
-    import json
 
     condition = json.loads(result.stdout)["files"][0]["conditions"][0]
     assert condition["level"] == 1 and all(c["level"] == 1 for c in condition["checks"])

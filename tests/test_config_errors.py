@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
 from pathlib import Path
 
 import pytest
@@ -43,9 +42,9 @@ def test_configuration_problems_name_the_file_and_line(tmp_path, name, text, mes
     [
         # names stabcheck, so it may hold the table: read, and the broken [tool] reported
         ('name = "stabcheck-demo"\ntool = 5\n', "pyproject.toml:2:1: tool: expected [tool] to be a table, found 5"),
-        # a quoted key spelling stabcheck by an escape is stabcheck's table too
+        # names stabcheck, so it is parsed: a quoted key spelling stabcheck by an escape is its table too
         (
-            'name = "demo"\n[tool."stab\\u0063heck"]\nprofile = 5\n',
+            'name = "stabcheck-demo"\n[tool."stab\\u0063heck"]\nprofile = 5\n',
             "pyproject.toml:3:1: tool.stabcheck.profile: expected one of notes, mil-f-8785c, found 5",
         ),
     ],
@@ -58,8 +57,9 @@ def test_a_broken_tool_table_found_by_search_is_reported_not_skipped(tmp_path, t
     assert str(info.value) == str(tmp_path / message)
 
 
-def test_a_pyproject_that_cannot_hold_the_table_is_passed_over_unparsed(tmp_path, monkeypatch):
-    """Broken or not, it cannot hold [tool.stabcheck]: the search goes on to the folder above, TOML unparsed."""
+def test_a_pyproject_that_does_not_name_stabcheck_is_passed_over_unparsed(tmp_path, monkeypatch):
+    """Broken or not, its text does not contain ``stabcheck``: the search goes on to the folder above, TOML
+    unparsed; a text that does is parsed."""
     import stabcheck.config as config
 
     (tmp_path / "stabcheck.yaml").write_text("required-level: 2\n")
@@ -71,41 +71,38 @@ def test_a_pyproject_that_cannot_hold_the_table_is_passed_over_unparsed(tmp_path
         raise AssertionError("the TOML parser was asked for")
 
     monkeypatch.setattr(config, "_tomllib", no_toml)
-    for text in ("tool = 5\n[broken\n", '[project]\nname = "stabcheck"\n[tool.ruff]\nline-length = 1\n[broken\n'):
+    for text in ("tool = 5\n[broken\n", '[project]\nname = "demo"\n[tool.ruff]\nline-length = 1\n[broken\n'):
         (inner / "pyproject.toml").write_text(text)
         assert load_config([str(inner / "a.yaml")]).required_level == 2, text
-    (inner / "pyproject.toml").write_text("tool = 5\n[broken\n# stabcheck\n")  # may hold it: read
+    (inner / "pyproject.toml").write_text("tool = 5\n[broken\n# stabcheck\n")  # names stabcheck: parsed
     with pytest.raises(AssertionError, match="TOML parser"):
         load_config([str(inner / "a.yaml")])
 
 
-def _spellings_of_the_table():
-    """TOML texts holding [tool.stabcheck]: every quoting and spacing of each way to write it, then three escapes."""
-    quotes, spaces = ("", '"', "'"), ("", " ", "\t")
-    for q1, q2, space in itertools.product(quotes, quotes, spaces):
-        tool, stabcheck, dot = f"{q1}tool{q1}", f"{q2}stabcheck{q2}", f"{space}.{space}"
-        yield f"[{space}{tool}{dot}{stabcheck}{space}]\nprofile = 'notes'\n"
-        yield f"[{tool}{dot}{stabcheck}{dot}rules]\nx = 1\n"
-        yield f"[[{tool}{dot}{stabcheck}]]\n"  # an array of tables: read, and reported
-        yield f"{tool}{dot}{stabcheck}{dot}profile = 'notes'\n"
-        yield f"a = 1\n{space}{tool}{space}={space}{{{stabcheck} = {{}}}}\n"
-        yield f"[x]\ny = 2\n{space}[{space}{tool}{space}]\n{stabcheck} = {{profile = 'notes'}}\n"
-        yield f"[{tool}]\nruff = 1\n{stabcheck}{dot}profile = 'notes'\n"
-        yield f"[{tool}.other]\n[{tool}]\n{stabcheck}.x = 1\n"
-    yield '[tool."stab\\u0063heck"]\n'
-    yield '["\\u0074ool".stabcheck]\n'
-    yield '[tool."stab\\U00000063heck"]\n'
+# [tool.stabcheck] as TOML lets it be written (quoting, spacing, dotted keys, inline tables, a [tool] table
+# holding a stabcheck key, an array of tables): tomllib decides, so each is found by the search.
+SPELLINGS = [
+    "[tool.stabcheck]\nprofile = 'notes'\n",
+    "[ 'tool' . \"stabcheck\" ]\nprofile = 'notes'\n",
+    "[\t\"tool\"\t.\t'stabcheck'\t.\trules]\nx = 1\n",
+    "[[tool.stabcheck]]\n",
+    "tool . stabcheck . profile = 'notes'\n",
+    "a = 1\ntool = {'stabcheck' = {}}\n",
+    "[x]\ny = 2\n [ tool ]\nstabcheck = {profile = 'notes'}\n",
+    "[tool]\nruff = 1\n\"stabcheck\".profile = 'notes'\n",
+    "[tool.other]\n[tool]\nstabcheck.x = 1\n",
+    '# stabcheck\n[tool."stab\\u0063heck"]\n',
+]
 
 
-def test_every_spelling_of_the_table_is_read():
-    from stabcheck.config import _tomllib, may_hold_tool_table
+@pytest.mark.parametrize("text", SPELLINGS)
+def test_every_spelling_of_the_table_is_found(tmp_path, text):
+    from stabcheck.config import _tomllib, find_config
 
-    texts = list(_spellings_of_the_table())
-    assert len(texts) > 200
-    for text in texts:
-        tool = _tomllib().loads(text)["tool"]
-        assert "stabcheck" in tool, text  # the spelling is one (the list itself is right)
-        assert may_hold_tool_table(text), text
+    assert "stabcheck" in _tomllib().loads(text)["tool"], text  # the spelling is one (the list itself is right)
+    (tmp_path / "pyproject.toml").write_text(text)
+    (tmp_path / "a.yaml").write_text("stabcheck: 1\n")
+    assert find_config([str(tmp_path / "a.yaml")]) == tmp_path / "pyproject.toml"
 
 
 @pytest.mark.parametrize(
@@ -115,15 +112,18 @@ def test_every_spelling_of_the_table_is_read():
         '[project]\nname = "stabcheck"\ndependencies = ["stabcheck>=0.2"]\n[project.scripts]\nstabcheck = "x:y"\n',
         "[tool.ruff]\n# stabcheck's settings are in stabcheck.yaml\n[tools]\nstabcheck = 1\n",
         "[x.tool]\nstabcheck = 1\n",
-        "tool = 5\n",  # broken, but cannot hold the table
+        "tool = 5\n",  # broken, but does not name stabcheck: passed over
     ],
 )
-def test_a_text_that_cannot_hold_the_table_is_not_read(text):
-    from stabcheck.config import _tomllib, may_hold_tool_table
+def test_a_pyproject_without_the_table_is_passed_over(tmp_path, text):
+    from stabcheck.config import find_config
 
-    tool = _tomllib().loads(text).get("tool", {})
-    assert not isinstance(tool, dict) or "stabcheck" not in tool  # (the case is right)
-    assert not may_hold_tool_table(text)
+    project = tmp_path / "project"
+    project.mkdir()
+    (project / "pyproject.toml").write_text(text)
+    (project / "a.yaml").write_text("stabcheck: 1\n")
+    (tmp_path / "stabcheck.yaml").write_text("required-level: 2\n")
+    assert find_config([str(project / "a.yaml")]) == tmp_path / "stabcheck.yaml"
 
 
 def test_tomllib_or_tomli_is_used():

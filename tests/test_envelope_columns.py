@@ -10,20 +10,15 @@ grid points that are not valid flight conditions and chunk boundaries inside the
 
 from __future__ import annotations
 
-import json
 import math
 
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 from stabcheck import engine
 from stabcheck.config import load_config
 from stabcheck.envelope import run
 from stabcheck.envelope.columns import GridColumns
 from stabcheck.report import RenderOptions, csv_report, render
-from stabcheck.report.json_text import dumps
-from stabcheck.text_safety import json_safe
 
 # The Navion of aircraft/navion.yaml (Nelson 1998, examples 4.3 and 5.3) over a sweep whose corners leave the
 # envelope: mass.C = 1e-300 slug ft^2 is refused by the loader at each of those points (a point that is not a
@@ -98,62 +93,14 @@ def test_points_index_like_a_tuple(tmp_path, monkeypatch):
         points[len(points)]
 
 
-# json.dumps's own indented text is the reference for report.json_text.dumps.
-SCALARS = st.one_of(
-    st.none(),
-    st.booleans(),
-    st.integers(-(2**70), 2**70),
-    st.floats(allow_nan=False, allow_infinity=False),
-    st.text(max_size=8),
-)
-KEYS = st.one_of(
-    st.text(max_size=6), st.integers(-5, 5), st.booleans(), st.none(), st.floats(allow_nan=False, allow_infinity=False)
-)
-VALUES = st.recursive(
-    SCALARS,
-    lambda inner: st.one_of(
-        st.lists(inner, max_size=4), st.tuples(inner, inner), st.dictionaries(KEYS, inner, max_size=4)
-    ),
-    max_leaves=30,
-)
-
-
-@settings(max_examples=400, deadline=None)
-@given(VALUES)
-def test_json_text_is_json_dumps_indented_text(value):
-    expected = json.dumps(json_safe(value), indent=2, ensure_ascii=False, allow_nan=False)
-    assert dumps(value) == expected
-
-
-@pytest.mark.parametrize("value", ["lone \ud800 surrogate", {"k\udfff": ['\x00\n"\\ é \u2028']}, [[[]], {}]])
-def test_json_text_escapes_as_the_json_report_did(value):
-    assert dumps(value) == json.dumps(json_safe(value), indent=2, ensure_ascii=False, allow_nan=False)
-
-
-@pytest.mark.parametrize("value", [math.nan, [math.inf], {"x": -math.inf}, {math.nan: 1}])
-def test_json_text_refuses_what_json_refuses(value):
-    with pytest.raises(ValueError):
-        json.dumps(value, allow_nan=False)
-    with pytest.raises(ValueError):
-        dumps(value)
-
-
-@pytest.mark.parametrize("value", [object(), {(1, 2): 3}, {1j: 2}])
-def test_json_text_refuses_an_object_json_cannot_encode(value):
-    with pytest.raises(TypeError):
-        json.dumps(value)
-    with pytest.raises(TypeError):
-        dumps(value)
-
-
 @pytest.mark.parametrize("name", ["json", "csv"])
 def test_streamed_report_is_the_rendered_report_in_pieces(tmp_path, monkeypatch, name):
     """report.write_report hands the text out piece by piece (json: between grid points once FLUSH pieces are
     held; csv: after each part of about a megabyte); joined, the pieces are render's text."""
-    from stabcheck.report import json_text, write_report
+    from stabcheck.report import json_report, write_report
 
     results = _check(tmp_path, monkeypatch, "notes", columns=True, chunk=4)
-    monkeypatch.setattr(json_text, "FLUSH", 50)
+    monkeypatch.setattr(json_report, "FLUSH", 50)
     monkeypatch.setattr(csv_report, "PIECE", 100)
     pieces: list[str] = []
     write_report(name, results, RenderOptions(), pieces.append)

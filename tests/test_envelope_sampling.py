@@ -3,12 +3,12 @@ and a probability with a known answer through the existing per-condition engine.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
 import pytest
 
-from stabcheck import records
 from stabcheck.envelope.sampling import BLOCK, distribution_of, draw, draw_chunk, wilson_interval
 from stabcheck.envelope.spec import Parameter, UncertaintySpec
 from stabcheck.io import forms
@@ -144,7 +144,7 @@ def test_probability_of_a_rule_with_a_known_answer():
     passes = 0
     for clb in samples["coefficients.Clb"]:
         lateral = forms.coefficients_lateral({**coefficients, "Clb": float(clb)}, nominal.rho, nominal.V, 184.0, 33.4)
-        checks = run_profile(analyse(records.replace(nominal, lateral=lateral)))
+        checks = run_profile(analyse(dataclasses.replace(nominal, lateral=lateral)))
         passes += next(c for c in checks if c.rule == "spiral-time-to-double").passed is True
     p, low, high = wilson_interval(passes, spec.samples)
     assert low <= true_fraction <= high

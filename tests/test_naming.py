@@ -7,12 +7,12 @@ with one coefficient changed).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
 import numpy as np
 
-from stabcheck import records
 from stabcheck.config import default_config
 from stabcheck.engine import check_file
 from stabcheck.io.aircraft_file import load_file
@@ -121,9 +121,9 @@ def test_case6_condition_level_is_4_when_a_check_fails_without_level():
 def test_case7_roll_spiral_rule_fails_on_unidentified_lateral_roots():
     # With the lateral roots unnamed, "no coupled oscillation" cannot be claimed: mil-roll-spiral fails.
     analysis = _analysis(NAMING / "b747-yaw-damper.yaml")
-    lateral = records.replace(analysis.lateral, unidentified=(0, 1, 2, 3))
+    lateral = dataclasses.replace(analysis.lateral, unidentified=(0, 1, 2, 3))
     modes = {n: m for n, m in analysis.modes.items() if n not in ("dutch_roll", "roll_subsidence", "spiral")}
-    broken = records.replace(analysis, lateral=lateral, modes=modes)
+    broken = dataclasses.replace(analysis, lateral=lateral, modes=modes)
     check = _checks(broken, "mil-f-8785c", Grading("III", "B"))["mil-roll-spiral"]
     assert check.passed is False and check.level == 4
 

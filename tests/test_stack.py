@@ -11,6 +11,7 @@ Expected values are independent of the code under test:
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -22,7 +23,7 @@ import numpy as np
 import pytest
 
 import stabcheck
-from stabcheck import engine, records
+from stabcheck import engine
 from stabcheck.config import default_config, load_config
 from stabcheck.io.aircraft_file import load_file
 from stabcheck.physics.motion_stack import python_quotient
@@ -117,7 +118,7 @@ def _perturbed_conditions(count: int, seed: int) -> list:
         if i % 7 == 3:
             lat = None  # a motion absent from some rows
         out.append(
-            records.replace(
+            dataclasses.replace(
                 base,
                 name=f"{base.name} #{i}",
                 longitudinal=lon,
@@ -190,10 +191,10 @@ def test_a_singular_condition_affects_only_its_own_row():
     conditions = _perturbed_conditions(60, seed=5)
     base = conditions[17]
     lon = dict(base.longitudinal, Zwdot=base.mass.m, Xwdot=0.0)  # m - Zwdot = 0: the mass matrix is singular
-    conditions[17] = records.replace(base, longitudinal=lon)
-    conditions[40] = records.replace(conditions[40], rho=1e-320)  # t* = m / (rho V S) overflows to inf
+    conditions[17] = dataclasses.replace(base, longitudinal=lon)
+    conditions[40] = dataclasses.replace(conditions[40], rho=1e-320)  # t* = m / (rho V S) overflows to inf
     nv_zero = dict(conditions[42].lateral, Nv=0.0)  # the 747 row, stability axes
-    conditions[42] = records.replace(conditions[42], lateral=nv_zero)  # eq. 12 is undefined: nv = 0
+    conditions[42] = dataclasses.replace(conditions[42], lateral=nv_zero)  # eq. 12 is undefined: nv = 0
     config, grading = CONFIGS["notes"]
     stacked = engine.check_conditions(conditions, config, grading, chunk=16)
     with pytest.raises(np.linalg.LinAlgError) as singular:
@@ -240,16 +241,13 @@ def test_analysis_of_a_stack_keeps_rows_independent_of_the_stack_size():
 
 
 def test_json_run_imports_neither_rich_nor_scipy_nor_matplotlib():
-    """Nor what only a mistake in a file needs (difflib's suggestions), nor click and dataclasses (the plain
-    command is parsed by cli.plain; the package's classes are records), nor a TOML parser for the project's
-    own pyproject.toml above the file (it names stabcheck but cannot hold [tool.stabcheck])."""
+    """Nor what only a mistake in a file needs (difflib's suggestions)."""
     code = (
         "import runpy, sys\n"
         f"sys.argv = ['stabcheck', '--format', 'json', {B747!r}]\n"
         "try:\n    runpy.run_module('stabcheck', run_name='__main__')\nexcept SystemExit:\n    pass\n"
         "print(sorted({m.split('.')[0] for m in sys.modules}"
-        " & {'rich', 'scipy', 'matplotlib', 'pandas', 'difflib', 'click', 'dataclasses',"
-        " 'tomllib', 'tomli'}),"
+        " & {'rich', 'scipy', 'matplotlib', 'pandas', 'difflib'}),"
         " file=sys.stderr)\n"
     )
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}

@@ -87,3 +87,16 @@ def test_stderr_message_is_one_line(tmp_path):
     path.write_text("stabcheck: 1\n")
     error = engine.check_paths([str(path)])[0].error
     assert "\n" not in str(error) and "bad\\n\\xff.yaml" in str(error)
+
+
+def test_json_report_text_is_valid_utf8_rendered_or_streamed(nasty_results):
+    """The names are made safe in the document (text_safety.json_safe), not by the encoder: the standard
+    json module's text, whole or streamed piece by piece, always encodes as UTF-8."""
+    from stabcheck.report import RenderOptions, render, write_report
+
+    text = render("json", nasty_results, RenderOptions())
+    pieces: list[str] = []
+    write_report("json", nasty_results, RenderOptions(), pieces.append)
+    assert "".join(pieces) == text
+    data = json.loads(text.encode("utf-8").decode("utf-8"))
+    assert data["files"][0]["path"].endswith("caf\\xe9\n.yaml")

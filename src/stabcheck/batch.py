@@ -29,13 +29,13 @@ from __future__ import annotations
 
 import os
 from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from stabcheck.config import Config, default_config
 from stabcheck.physics.analysis import ConditionAnalysis
 from stabcheck.physics.stack import CHUNK, ConditionStack, StackAnalysis, analyse_stack, chunks
-from stabcheck.records import field, record
 from stabcheck.rules import Check, Grading, GradingStack, checks_of, evaluate_rules
 from stabcheck.vocabulary import ALL_MODE_NAMES, CATEGORIES, CLASSES, WORSE_THAN_3
 
@@ -115,7 +115,7 @@ def _materialised(analysis, checks, failure, envelope=None):
     return ConditionResult(analysis, checks, envelope, failure=failure)
 
 
-@record
+@dataclass
 class CheckedChunk:
     """One chunk, analysed and checked: its StackAnalysis, every rule's Verdicts, the configuration and grading."""
 
@@ -219,7 +219,7 @@ CHARACTERISTICS = (
 )
 
 
-@record
+@dataclass
 class StackResult:
     """Arrays of N checked conditions (see the module docstring); ``failures`` row -> why it failed."""
 

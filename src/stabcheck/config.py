@@ -1,6 +1,6 @@
 """Which rules run and with what limits: package defaults merged with the user's configuration.
 
-The defaults are data (``stabcheck/data/profiles.yaml``, read from its JSON copy ``profiles.json``). A
+The defaults are data (``stabcheck/data/profiles.yaml``). A
 user configuration is ``--config FILE``, or else the first ``stabcheck.yaml`` or ``pyproject.toml`` with
 a ``[tool.stabcheck]`` table found from the checked files' folder upwards. It is validated once, before
 any aircraft is analysed: unknown keys, rule ids and options are errors, and every value must have the
@@ -23,12 +23,12 @@ import copy
 import functools
 import os
 import re
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from stabcheck.io.problems import Checker, Problem, describe, suggest
 from stabcheck.io.safe_files import UnsafeFileError, read_regular_file
 from stabcheck.io.yaml12 import Document, YamlError, load
-from stabcheck.records import field, record
 from stabcheck.vocabulary import DEFAULT_PROFILE, LEVELS
 
 CONFIG_KEYS = ("profile", "required-level", "rules", "exclude")
@@ -72,7 +72,7 @@ class ConfigError(Exception):
         super().__init__("\n".join(p.format(filename) for p in problems))
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Config:
     """The rules to run, in order, each with its complete options; ``path`` of the user file or None."""
 
@@ -93,13 +93,13 @@ def _profiles_text() -> str:
 
 @functools.lru_cache(maxsize=1)
 def _defaults() -> Document:
-    """The shipped defaults, read from data/profiles.json: profiles.yaml's values as JSON, which loads in a
-    tenth of a millisecond against about 3 ms for the YAML (every run reads it). tests/test_config.py
-    checks the JSON equals the YAML 1.2 reading of profiles.yaml, value and type, and says how to write it
-    again after profiles.yaml changes."""
-    import json
+    """The shipped defaults: data/profiles.yaml, read with PyYAML's safe loader (libyaml's where PyYAML has
+    it). The file writes every number so that the safe loader's YAML 1.1 reading is the YAML 1.2 one the
+    aircraft files get (decimal points, no bare exponents); tests/test_config.py holds it to io.yaml12."""
+    import yaml
 
-    return Document(json.loads((DATA / "profiles.json").read_text("utf-8")), {})
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    return Document(yaml.load(_profiles_text(), Loader=loader), {})
 
 
 def defaults() -> dict:
@@ -139,44 +139,21 @@ def find_config(paths) -> Path | None:
 def _has_tool_table(path: Path) -> bool:
     """Whether a pyproject.toml found by the search is stabcheck's configuration (or may be: then it is read).
 
-    A file whose text cannot spell [tool.stabcheck] (``may_hold_tool_table``) cannot hold it, broken or not,
-    and is passed over without parsing the TOML (the TOML parser's import is about 10 ms of a plain check).
-    Any other file is parsed, and a broken one is reported, not skipped: it may hold a table stabcheck would
-    otherwise miss.
+    A file whose text does not contain ``stabcheck`` is passed over unparsed (most projects' pyproject.toml);
+    any other is parsed, and tomllib decides whether it holds [tool.stabcheck]. A broken or unreadable one is
+    reported, not skipped: it may hold a table stabcheck would otherwise miss.
     """
     try:
         text = _read_config_text(path)
     except ConfigError:
         return True  # an unreadable pyproject.toml is reported, not skipped
-    if not may_hold_tool_table(text):
+    if "stabcheck" not in text:
         return False
     try:
         tool = _parse_toml(path, text).get("tool", {})
         return not isinstance(tool, dict) or "stabcheck" in tool  # a broken [tool] is reported, not skipped
     except ConfigError:
         return True  # a broken pyproject.toml is reported, not skipped
-
-
-# Where a TOML text can put a key stabcheck under the root key tool (TOML 1.0; spaces and tabs around dots;
-# either quote): "tool.stabcheck" dotted, in a header or a key; a [tool] or [[tool]] header, whose body may
-# hold it; tool assigned at the start of a line (an inline table, or a broken [tool] to report).
-_TOOL_TABLE_SPELLINGS = (
-    r"tool[\"']?[ \t]*\.[ \t]*[\"']?stabcheck"
-    r"|^[ \t]*\[{1,2}[ \t]*[\"']?tool[\"']?[ \t]*\]"
-    r"|^[ \t]*[\"']?tool[\"']?[ \t]*="
-)
-
-
-def may_hold_tool_table(text: str) -> bool:
-    """Whether a TOML text could hold [tool.stabcheck]: False only where no spelling of it can be in the text.
-
-    An over-estimate by design (a spelling inside a string or a comment counts). A quoted key can spell either
-    name with ``\\u``/``\\U`` escapes, so a text holding either is read. tests/test_config_errors.py holds it to
-    tomllib on every way of writing the table it lists.
-    """
-    if "\\u" in text or "\\U" in text:
-        return True
-    return "stabcheck" in text and re.search(_TOOL_TABLE_SPELLINGS, text, re.MULTILINE) is not None
 
 
 def _read_toml(path: Path) -> dict:

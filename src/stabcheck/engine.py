@@ -10,6 +10,8 @@ batch API (``check_conditions``, ``check_chunks``, ``evaluate_stack``, ``evaluat
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from stabcheck.batch import (
     CHARACTERISTICS,
     CheckedChunk,
@@ -26,7 +28,6 @@ from stabcheck.io.problems import Problem
 from stabcheck.io.walk import STDIN, WalkResult, expand_paths
 from stabcheck.model import Aircraft
 from stabcheck.physics.stack import CHUNK
-from stabcheck.records import record
 from stabcheck.rules import REGISTRY, Grading, needs
 from stabcheck.vocabulary import CATEGORIES, CLASSES, DEFAULT_PROFILE
 
@@ -50,7 +51,7 @@ __all__ = [
 ]
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class FileResult:
     """One file: its aircraft and checked conditions, or the InputError that kept it from being checked."""
 
@@ -235,7 +236,7 @@ def _crash(exc: Exception) -> str:
     return f"internal error: {type(exc).__name__}: {' '.join(str(exc).split())[:300]}"
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Report:
     """What a run found: every file's result, under ``profile``.
 

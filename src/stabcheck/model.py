@@ -7,15 +7,14 @@ radians; nothing downstream reads YAML.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
-
-from stabcheck.records import field, record
 
 if TYPE_CHECKING:
     from stabcheck.io.envelope_source import EnvelopeSource
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Mass:
     """m [kg or slug]; A, B, C = Ixx, Iyy, Izz and E = Ixz [kg m^2 or slug ft^2], file axes."""
 
@@ -26,7 +25,7 @@ class Mass:
     E: float = 0.0
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Reference:
     """Wing area S [m^2 or ft^2], mean chord c and span b [m or ft]."""
 
@@ -35,7 +34,7 @@ class Reference:
     b: float | None
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class InputWarning:
     """A warning about a value in the file: the message (naming key, value and likely cause), the key path as
     written (``('conditions', 0, 'coefficients', 'Cmq')``) and its 1-based line and column (None when unknown).
@@ -52,7 +51,7 @@ class InputWarning:
         return self.message
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class FlightCondition:
     """One trimmed flight condition.
 
@@ -92,7 +91,7 @@ class FlightCondition:
     avl: dict | None = None
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Aircraft:
     """A checked file: its name, units, flight conditions and MIL-F-8785C Class (vocabulary.CLASSES)."""
 

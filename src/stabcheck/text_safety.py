@@ -14,7 +14,8 @@ non-UTF-8 bytes into U+DC80..U+DCFF) or characters XML 1.0 cannot hold.
   (``%`` ``%25``, CR ``%0D``, LF ``%0A``; in properties also ``:`` ``%3A`` and
   ``,`` ``%2C``) after ``printable`` for the other control characters.
 - ``json_safe``: every string in a JSON-ready value with lone surrogates escaped,
-  so ``json.dumps(..., ensure_ascii=False)`` always encodes to valid UTF-8.
+  so ``json.dumps(..., ensure_ascii=False)`` always encodes to valid UTF-8 (the
+  JSON report and the diff's JSON apply it to the document they encode).
 """
 
 from __future__ import annotations
@@ -88,6 +89,6 @@ def json_safe(value):
         return no_surrogates(value)
     if isinstance(value, dict):
         return {json_safe(k) if isinstance(k, str) else k: json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
+    if type(value) is list or type(value) is tuple:
         return [json_safe(v) for v in value]
-    return value
+    return value  # a number, None, or a lazily built array whose items are made safe as they are made

@@ -1,15 +1,25 @@
-"""`stabcheck check` (the default subcommand) as click parses it; the work is cli.run.run_check.
+"""`stabcheck check` (the default subcommand: ``stabcheck FILE...`` is ``stabcheck check FILE...``).
 
-The plain form of the command (files and the options cli.plain knows) is parsed without click by cli.plain;
-tests/test_cli_plain.py holds the two parsers to the same result.
+``check_command`` is what click parses; ``run_check`` what it does with the arguments, and its exit code
+(cli.group says which).
 """
 
 from __future__ import annotations
 
+import sys
+
 import click
 
-from stabcheck.cli.group import CHECK_EXAMPLES, main_group
-from stabcheck.cli.run import guarded, run_check
+from stabcheck.cli.group import (
+    CHECK_EXAMPLES,
+    EXIT_USAGE,
+    broken_pipe,
+    echo,
+    guarded,
+    same_file,
+    warn_unused_options,
+)
+from stabcheck.text_safety import printable
 from stabcheck.vocabulary import CATEGORIES, CLASSES, FORMATS, PROFILES
 
 
@@ -21,7 +31,7 @@ def _print_schema(ctx: click.Context, _param, value) -> None:
         ctx.exit(0)
 
 
-@main_group.command("check", epilog=CHECK_EXAMPLES)
+@click.command("check", epilog=CHECK_EXAMPLES)
 @click.argument("paths", nargs=-1, required=True, metavar="FILE_OR_DIR...")
 @click.option(
     "--format",
@@ -151,3 +161,100 @@ def check_command(
             jobs,
         ),
     )
+
+
+def run_check(
+    paths,
+    output_format,
+    output,
+    profile,
+    aircraft_class,
+    category,
+    required_level,
+    config_file,
+    exclude,
+    nondimensional,
+    shapes,
+    worst_case=False,
+    min_probability=0.95,
+    jobs=1,
+) -> int:
+    from stabcheck.api import check
+    from stabcheck.config import ConfigError, load_config
+    from stabcheck.report import RenderOptions, write_atomic, write_report
+    from stabcheck.report.progress import ProgressBar
+
+    try:
+        config = load_config(paths, config_file, profile, required_level)
+    except ConfigError as exc:  # validated once, before any aircraft is analysed
+        echo(f"stabcheck: configuration error:\n{exc}", err=True)
+        return EXIT_USAGE
+    warn_unused_options(config, aircraft_class=aircraft_class, category=category, required_level=required_level)
+    report = check(
+        paths,
+        config=config,
+        aircraft_class=aircraft_class,
+        category=category,
+        exclude=exclude,
+        worst_case=worst_case,
+        min_probability=min_probability,
+        progress=ProgressBar(sys.stderr),
+        jobs=jobs,
+    )
+    for path, reason in report.skipped:
+        echo(f"skipped: {printable(path)}: {reason}", err=True)
+    for result in report.files:
+        if result.error is not None:
+            echo(str(result.error), err=True)
+        if result.crash is not None:
+            echo(f"{printable(result.path)}: {result.crash}", err=True)
+    if report.evaluated == 0 and all(r.error is None and r.crash is None for r in report.files):
+        echo(
+            "stabcheck: nothing was checked: no rule was evaluated (every rule disabled, or no derivatives "
+            "for the motions the rules judge); that is not a pass",
+            err=True,
+        )
+    if output is not None:
+        clash = same_file(output, [r.path for r in report.files])
+        if clash:
+            echo(f"stabcheck: not writing the report to {output}: it is one of the files being checked", err=True)
+            return EXIT_USAGE
+    console = None
+    if output is None and output_format == "table" and _writes_utf8(sys.stdout):
+        from rich.console import Console
+
+        console = Console(markup=False, highlight=False, soft_wrap=False)
+        console.on_broken_pipe = broken_pipe  # type: ignore[method-assign]  # rich's own handler exits 1
+    options = RenderOptions(
+        config.profile, nondimensional, shapes, width=_stdout_width(), console=console, excluded=len(report.excluded)
+    )
+    if output is None:
+        write_report(output_format, report.files, options, lambda piece: echo(piece, nl=False))
+        return report.exit_code
+    try:
+        write_atomic(output, lambda sink: write_report(output_format, report.files, options, sink))
+    except OSError as exc:
+        echo(f"stabcheck: cannot write the report to {output}: {exc.strerror or exc}", err=True)
+        return EXIT_USAGE
+    return report.exit_code
+
+
+def _writes_utf8(stream) -> bool:
+    """Whether ``stream`` encodes UTF-8. The table goes straight to a console only then; to a stream that cannot
+    hold its dashes and Greek letters (``PYTHONIOENCODING=ascii``) it is rendered as text and given to ``echo``,
+    which writes its UTF-8 as it does for every other report."""
+    import codecs
+
+    try:
+        return codecs.lookup(getattr(stream, "encoding", None) or "ascii").name == "utf-8"
+    except LookupError:
+        return False
+
+
+def _stdout_width() -> int:
+    """The table width for --output: stdout's terminal width, 80 when stdout is not a terminal."""
+    if not sys.stdout.isatty():
+        return 80
+    import shutil  # (and the archive modules it imports) only for a terminal
+
+    return shutil.get_terminal_size((80, 24)).columns

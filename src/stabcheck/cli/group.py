@@ -1,18 +1,38 @@
-"""The click command group and its entry point (the exit codes and the guard it shares are in cli.run).
+"""The click command group, its entry point, and what every subcommand shares: exit codes, output, the guard.
 
 ``stabcheck FILE...`` is ``stabcheck check FILE...``; other subcommands stand beside it, and a first
 argument that names one is that subcommand (a file of that name is written ``./NAME``; SPEC section 9).
-cli.plain runs the plain form without click and hands everything else to ``main`` here.
+Each subcommand's module is imported when the command line names it (click's "Lazily Loading
+Subcommands"), so a check does not declare the pictures' and tools' options. Exit codes, decided here and
+in engine.exit_code only: 0 every check passed, 1 a check failed, 2 a file could not be checked or the
+command was misused, 3 internal error (one line on stderr; ``--debug`` shows the traceback), 130
+interrupted, 141 the reader closed the pipe.
 """
 
 from __future__ import annotations
 
+import importlib
+import os
 import sys
 
 import click
 
 from stabcheck import __version__
-from stabcheck.cli.run import EXIT_INTERRUPTED, EXIT_PIPE, EXIT_USAGE, echo, quiet_pipe
+from stabcheck.text_safety import printable
+
+EXIT_USAGE = 2
+EXIT_INTERNAL = 3
+EXIT_INTERRUPTED = 130  # 128 + SIGINT
+EXIT_PIPE = 141  # 128 + SIGPIPE: the reader closed the pipe (`stabcheck aircraft/ | head -1`)
+
+# Subcommand -> "module:command object", imported when first named.
+SUBCOMMANDS = {
+    "check": "stabcheck.cli.check:check_command",
+    "diff": "stabcheck.cli.tools:diff_command",
+    "export": "stabcheck.cli.tools:export_command",
+    "map": "stabcheck.cli.pictures:map_command",
+    "plot": "stabcheck.cli.pictures:plot_command",
+}
 
 CHECK_EXAMPLES = """\b
 Examples:
@@ -29,20 +49,33 @@ Exit status: 0 every check passed, 1 a check failed,
 """
 
 
-class DefaultGroup(click.Group):
-    """A group whose first argument, when it names no subcommand, belongs to ``check``."""
+class LazyGroup(click.Group):
+    """A group whose subcommands (SUBCOMMANDS) are imported when named; a first argument that names none, and
+    is not a group option, belongs to ``check``."""
 
     default_command = "check"
 
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted({*super().list_commands(ctx), *SUBCOMMANDS})
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        if cmd_name not in SUBCOMMANDS:
+            return super().get_command(ctx, cmd_name)
+        module, name = SUBCOMMANDS[cmd_name].split(":")
+        command = getattr(importlib.import_module(module), name)
+        if not isinstance(command, click.Command):
+            raise TypeError(f"{SUBCOMMANDS[cmd_name]} is not a click command")
+        return command
+
     def parse_args(self, ctx: click.Context, args: list[str]) -> list[str]:
         group_options = {"--help", "-h", "--version"}
-        if not args or (args[0] not in self.commands and args[0] not in group_options):
+        if not args or (args[0] not in self.list_commands(ctx) and args[0] not in group_options):
             args = [self.default_command, *args]
         return super().parse_args(ctx, args)
 
 
 @click.group(
-    "stabcheck", cls=DefaultGroup, epilog=CHECK_EXAMPLES, context_settings={"help_option_names": ["-h", "--help"]}
+    "stabcheck", cls=LazyGroup, epilog=CHECK_EXAMPLES, context_settings={"help_option_names": ["-h", "--help"]}
 )
 @click.version_option(__version__, prog_name="stabcheck")
 def main_group() -> None:
@@ -68,3 +101,83 @@ def main() -> None:
     except BrokenPipeError:
         quiet_pipe()
         sys.exit(EXIT_PIPE)
+
+
+def echo(text: str = "", err: bool = False, nl: bool = True) -> None:
+    """``text`` (and a newline) on stdout, or stderr with ``err``, flushed: what the commands print. A stream
+    whose encoding cannot hold the text (``PYTHONIOENCODING=ascii``) is given its UTF-8, as click.echo does."""
+    stream = sys.stderr if err else sys.stdout
+    if stream is None:  # no console at all (pythonw)
+        return
+    out = f"{text}\n" if nl else text
+    try:
+        stream.write(out)
+    except UnicodeEncodeError:
+        stream.flush()
+        stream.buffer.write(out.encode("utf-8"))
+    stream.flush()
+
+
+def guarded(debug: bool, work) -> None:
+    """Run ``work() -> exit code`` under the guard every subcommand shares: an unexpected exception is exit 3
+    with one line on stderr (``--debug``: the traceback); a closed pipe exits quietly with 141 (SIGPIPE)."""
+    try:
+        code = work()
+    except BrokenPipeError:
+        quiet_pipe()
+        sys.exit(EXIT_PIPE)
+    except Exception as exc:
+        if debug:
+            raise
+        reason = printable(" ".join(str(exc).split())[:300])  # one line
+        echo(
+            f"stabcheck: internal error: {type(exc).__name__}: {reason} (run with --debug for the traceback)", err=True
+        )
+        sys.exit(EXIT_INTERNAL)
+    sys.exit(code)
+
+
+def broken_pipe() -> None:
+    quiet_pipe()
+    raise SystemExit(EXIT_PIPE)
+
+
+def quiet_pipe() -> None:
+    """After a closed pipe: point stdout at /dev/null so the interpreter's last flush says nothing."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass
+
+
+def warn_unused_options(config, **given) -> None:
+    """--class, --category and --required-level with a profile whose rules do not use them: a warning."""
+    from stabcheck.rules import REGISTRY
+
+    rules = [REGISTRY[r] for r in config.rules]
+    used = {
+        "aircraft_class": any("class" in r.needs for r in rules),
+        "category": any("category" in r.needs for r in rules),
+        "required_level": any(r.graded for r in rules),
+    }
+    for name, value in given.items():
+        if value is not None and not used[name]:
+            option = "--class" if name == "aircraft_class" else "--" + name.replace("_", "-")
+            echo(f"warning: {option} is not used by profile {config.profile}", err=True)
+
+
+def same_file(output: str, paths) -> bool:
+    """Whether ``output`` is (the same inode as) one of the checked files."""
+    try:
+        target = os.stat(output)
+    except OSError:
+        return False
+    for path in paths:
+        try:
+            info = os.stat(path)
+        except OSError:
+            continue
+        if (info.st_dev, info.st_ino) == (target.st_dev, target.st_ino):
+            return True
+    return False

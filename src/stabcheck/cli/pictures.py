@@ -6,8 +6,7 @@ import sys
 
 import click
 
-from stabcheck.cli.group import main_group
-from stabcheck.cli.run import EXIT_USAGE, guarded
+from stabcheck.cli.group import EXIT_USAGE, guarded
 from stabcheck.vocabulary import CATEGORIES, CLASSES, MAP_FORMATS, PICTURE_KINDS, PROFILES
 
 PICTURE_EXIT = """\b
@@ -63,7 +62,7 @@ def _altitudes(_ctx, _param, value):
         ) from None
 
 
-@main_group.command("plot", epilog=PLOT_EXAMPLES)
+@click.command("plot", epilog=PLOT_EXAMPLES)
 @click.argument("paths", nargs=-1, required=True, metavar="FILE...")
 @click.option(
     "--output", "-o", type=click.Path(dir_okay=False), default=None, help="The picture's file: .png, .svg or .pdf."
@@ -132,7 +131,7 @@ def plot_command(
     guarded(debug, lambda: plot_files(paths, kind, output, options))
 
 
-@main_group.command("map", epilog=MAP_EXAMPLES)
+@click.command("map", epilog=MAP_EXAMPLES)
 @click.argument("path", metavar="FILE")
 @click.option(
     "--output",

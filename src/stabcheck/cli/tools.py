@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import click
 
-from stabcheck.cli.group import main_group
-from stabcheck.cli.run import EXIT_USAGE, guarded, same_file, warn_unused_options
+from stabcheck.cli.group import EXIT_USAGE, guarded, same_file, warn_unused_options
 from stabcheck.vocabulary import CATEGORIES, CLASSES, PROFILES
 
 EXPORT_EXAMPLES = """\b
@@ -30,7 +29,7 @@ fails in NEW, 2 a file could not be checked (or usage error), 3 internal error.
 """
 
 
-@main_group.command("export", epilog=EXPORT_EXAMPLES)
+@click.command("export", epilog=EXPORT_EXAMPLES)
 @click.argument("path", metavar="FILE")
 @click.option(
     "--format",
@@ -84,7 +83,7 @@ def _export(path, export_format, output) -> int:
     return 0
 
 
-@main_group.command("diff", epilog=DIFF_EXAMPLES)
+@click.command("diff", epilog=DIFF_EXAMPLES)
 @click.argument("old", metavar="OLD")
 @click.argument("new", metavar="NEW")
 @click.option(

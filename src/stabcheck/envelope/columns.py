@@ -16,6 +16,7 @@ keeps it until ``release()``, and builds the point from it.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -24,7 +25,6 @@ from stabcheck.envelope.grid import point_name
 from stabcheck.envelope.results import PointMode, PointResult
 from stabcheck.physics import mode_codes as codes
 from stabcheck.physics.stack import characteristics_of
-from stabcheck.records import record
 from stabcheck.rules import checks_of
 from stabcheck.rules.base import FAIL, NOT_EVALUATED
 from stabcheck.vocabulary import EXTRA_MODE_NAMES, MODES_OF, MOTIONS, WORSE_THAN_3
@@ -244,7 +244,7 @@ class GridColumns:
         )
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class _Naming:
     """One analysed motion of a checked chunk, by row: ``present``, mode ``found`` (n, codes) and identification
     ``word`` (n, codes) codes, ``unidentified``, and each of its modes' exact characteristics (count,

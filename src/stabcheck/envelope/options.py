@@ -7,9 +7,8 @@ imported when a condition has a sweep or uncertainty.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Protocol
-
-from stabcheck.records import record
 
 MAX_CONDITIONS = 10**8  # grid points x samples, per condition and per run (SPEC section 5)
 DEFAULT_MIN_PROBABILITY = 0.95
@@ -25,7 +24,7 @@ class Progress(Protocol):
     def stop(self) -> None: ...
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class EnvelopeOptions:
     """``worst_case``: search the uncertainty box per rule; ``min_probability``: the least P(pass) of a rule
     that passes [0, 1]; ``progress``: told of the work done (None: nothing is reported)."""

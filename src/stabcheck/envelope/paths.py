@@ -9,10 +9,10 @@ its default 0; a sideslip form as the block writes it, ``concise.Nbeta`` or ``co
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 
 from stabcheck.io import atmosphere
 from stabcheck.io.problems import Checker, describe, suggest
-from stabcheck.records import field, record
 
 SCALAR_PATHS = ("V", "rho", "altitude", "g", "CL", "alpha0", "gamma0")
 MASS_FIELDS = ("m", "W", "A", "B", "C", "E")
@@ -24,7 +24,7 @@ _SIDESLIP = {"Ybeta": "Yv", "Lbeta": "Lv", "Nbeta": "Nv", "Yv": "Ybeta", "Lv": "
 _NOT_NUMBERS = ("primed",)
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Context:
     """What a condition inherits from its file: ``units`` and the raw top-level ``mass`` and ``reference``."""
 

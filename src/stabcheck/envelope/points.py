@@ -32,6 +32,7 @@ built here: ``build_points`` returns None and the caller builds those rows one b
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -40,7 +41,6 @@ from stabcheck.io.aircraft_file import InputError, point_condition
 from stabcheck.io.forms import coefficients_lateral, coefficients_longitudinal, concise_lateral, concise_longitudinal
 from stabcheck.io.validity import DEGENERATE_EXPONENT, SINGULAR_INERTIA
 from stabcheck.physics.stack import FLIGHT_FIELDS, KEYS, ConditionStack
-from stabcheck.records import record
 from stabcheck.vocabulary import BLOCKS, COEFFICIENTS, CONCISE, LATERAL_KEYS, LONGITUDINAL_KEYS, MOTIONS
 
 _POSITIVE = ("V", "rho", "g", "mass.m", "mass.W", "mass.A", "mass.B", "mass.C")
@@ -48,7 +48,7 @@ _ANGLES = ("alpha0", "gamma0")
 _MARGIN = 1  # decades short of DEGENERATE_EXPONENT at which a row is judged by the loader
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class BuiltPoints:
     """``stack``: the ConditionStack of the valid rows, in order; ``valid`` (P,) bool; ``problems``: row index ->
     the loader's problem text ("; "-joined messages) for each row that is not valid."""

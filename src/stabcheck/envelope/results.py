@@ -18,16 +18,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from stabcheck.envelope.sampling import wilson_interval
-from stabcheck.records import field, record
 
 ALL_RULES = "all"  # the key of P(all rules pass) in ``PointResult.probability``
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Probability:
     """``passes`` of ``n`` evaluated samples; ``p`` = passes / n with its 95 % Wilson score interval."""
 
@@ -47,7 +47,7 @@ class Probability:
         return self.interval[0]
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Worst:
     """The least margin of one rule over the uncertainty box at one grid point.
 
@@ -70,7 +70,7 @@ class Worst:
         return self.failed and self.found_by == "search" and (self.sampled_margin is None or self.sampled_margin >= 0)
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class PointMode:
     """One mode at a grid point: its exact characteristics (physics.characteristics) and identification word."""
 
@@ -78,7 +78,7 @@ class PointMode:
     identification: str
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class PointResult:
     """One grid point: ``name`` (``cruise V=120 altitude=1500``), the swept ``values``, its modes and checks at
     the nominal uncertain values, and with uncertainty the P(pass) per rule (and ``ALL_RULES``), the number of
@@ -194,7 +194,7 @@ class Points(Sequence):
     __hash__ = None  # type: ignore[assignment]
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class EnvelopeResult:
     """A swept or uncertain condition: the sweep ``axes`` ((path, values), ...), the uncertain ``parameters``
     (paths), ``samples`` per point and ``seed``, every grid point in grid order, and the held-derivatives

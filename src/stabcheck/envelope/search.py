@@ -11,13 +11,13 @@ from __future__ import annotations
 
 import inspect
 from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 
 from stabcheck.envelope.paths import POSITIVE
 from stabcheck.envelope.sampling import distribution_of
 from stabcheck.envelope.spec import UncertaintySpec
-from stabcheck.records import record
 
 SIGMAS = 3.0  # a normal parameter is searched over mean +- 3 sigma
 POSITIVE_FLOOR = 1e-3  # a quantity that must stay positive is searched down to this fraction of its nominal
@@ -28,7 +28,7 @@ class NonFiniteMarginError(ArithmeticError):
     (Not a ValueError, which scipy's map wrapper would turn into a RuntimeError.)"""
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class WorstCase:
     """The least ``margin`` found, at parameters ``x`` (k,), by ``found_by`` ("sampling" or "search");
     ``sampled_margin`` is the least margin among the initial samples (None without them)."""

@@ -28,6 +28,7 @@ Decisions (also in CHANGELOG.md):
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from stabcheck.envelope.options import MAX_CONDITIONS
 from stabcheck.envelope.paths import (
@@ -40,20 +41,19 @@ from stabcheck.envelope.paths import (
     nominal_values,
 )
 from stabcheck.io.problems import Checker, describe
-from stabcheck.records import record
 
 MAX_STEPS = 10**6  # values on one range axis
 DISTRIBUTIONS = ("uniform", "normal")
 PARAMETER_KEYS = ("relative", "sigma", "from", "to", "distribution")
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Axis:
     path: str
     values: tuple[float, ...]
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class SweepSpec:
     """Axes of a Cartesian grid, in the order written (the first axis varies slowest)."""
 
@@ -68,7 +68,7 @@ class SweepSpec:
         return math.prod(len(a.values) for a in self.axes)
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Parameter:
     """One uncertain number: ``distribution`` is uniform or normal; exactly one of ``relative``
     (a fraction of |nominal|), ``sigma`` (absolute, normal) or ``low``/``high`` (uniform) is set."""
@@ -81,7 +81,7 @@ class Parameter:
     high: float | None = None
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class UncertaintySpec:
     samples: int
     seed: int
@@ -92,7 +92,7 @@ class UncertaintySpec:
         return tuple(p.path for p in self.parameters)
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Envelope:
     sweep: SweepSpec | None
     uncertainty: UncertaintySpec | None
@@ -148,7 +148,7 @@ def parse_sweep(check: Checker, node, path: tuple, condition: dict, context: Con
     return SweepSpec(tuple(axes))
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class _Range:
     """A range axis as written: ``{from: start, to: stop, steps: steps}``, inclusive."""
 

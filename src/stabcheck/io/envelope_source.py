@@ -7,6 +7,7 @@ the same code as a condition written out by hand.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 from stabcheck.envelope.grid import held_derivatives_warning
@@ -14,11 +15,10 @@ from stabcheck.envelope.paths import Context
 from stabcheck.envelope.spec import Envelope, parse_envelope
 from stabcheck.io.problems import Checker
 from stabcheck.io.yaml12 import Document
-from stabcheck.records import record
 from stabcheck.vocabulary import BLOCK_KEYS
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class EnvelopeSource:
     """A swept or uncertain condition: its parsed ``sweep``/``uncertainty`` (envelope.spec.Envelope), the
     held-derivatives warning (or None), and what ``point_condition`` needs to build any of its points."""

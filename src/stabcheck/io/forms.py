@@ -8,8 +8,8 @@ the same axes and units as its input.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 
-from stabcheck.records import record
 from stabcheck.vocabulary import (
     BLOCK_KEYS,
     COEFFICIENTS,
@@ -125,7 +125,7 @@ def coefficients_lateral(co: dict, rho, V, S, b) -> dict:
     }
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Inputs:
     """What a derivative form may need to become dimensional, in the file's units.
 
@@ -166,7 +166,7 @@ def _from_coefficients(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[d
     )
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Form:
     """A derivative block of the file: its keys (vocabulary.BLOCK_KEYS) and its conversion.
 

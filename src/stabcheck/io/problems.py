@@ -7,15 +7,15 @@ first, so a user fixes a file in one pass.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 from stabcheck.io.yaml12 import Document
-from stabcheck.records import record
 from stabcheck.text_safety import printable
 
 UNITS_HINT = "write plain numbers: units are set once by the top-level `units:` key"
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Problem:
     """One thing wrong with a file. ``line`` and ``column`` are 1-based (None when unknown).
 

@@ -32,10 +32,10 @@ import fnmatch
 import os
 import re
 import stat
+from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
 from stabcheck.io.safe_files import UnsafeFileError, read_head
-from stabcheck.records import record
 
 SUFFIXES = (".yaml", ".yml")
 NOT_ENTERED = ("venv", "env", "node_modules", "__pycache__", "site-packages")
@@ -50,7 +50,7 @@ _TOP_KEY = re.compile(r"^(?:---[ \t]+)?(?:\"[^\"\n]*\"|'[^'\n]*'|[^\s#\-?:{\[][^
 _STABCHECK_KEY = re.compile(r"^(?:---[ \t]+)?[\"']?stabcheck[\"']?[ \t]*:", re.M)
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class WalkEntry:
     """One path to report: an aircraft file to check (``error`` None) or a path that could not be walked."""
 
@@ -58,7 +58,7 @@ class WalkEntry:
     error: str | None = None
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class WalkResult:
     """``entries`` in order (files to check and walk errors), ``skipped`` (path, reason), ``excluded`` paths."""
 

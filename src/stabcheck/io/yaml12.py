@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import dataclass
 from typing import Any
 
 import yaml
@@ -20,8 +21,6 @@ from yaml.parser import Parser
 from yaml.reader import Reader
 from yaml.resolver import BaseResolver
 from yaml.scanner import Scanner
-
-from stabcheck.records import record
 
 MAX_NODES = 250_000
 MAX_DEPTH = 50
@@ -90,7 +89,7 @@ except ImportError:  # pragma: no cover - depends on how PyYAML was built
     _Loader = _PureLoader
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Document:
     """Plain values of a YAML document and ``marks[path] = (line, column)``, 1-based.
 

@@ -9,6 +9,7 @@ physics.stack.StackAnalysis: the numbers are computed once, on stacks
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -17,7 +18,6 @@ from stabcheck.physics import asymptotic, shapes, stack
 from stabcheck.physics.characteristics import Characteristics, characteristics_row
 from stabcheck.physics.motion_stack import MotionStack
 from stabcheck.physics.readings import Assignment
-from stabcheck.records import field, record
 from stabcheck.vocabulary import EXTRA_MODE_NAMES, LATERAL, LONGITUDINAL, MODES_OF, ROLL_SPIRAL
 
 # (key, sign that is suspicious, what it means); judged on stability-axis values (SPEC section 2).
@@ -32,7 +32,7 @@ SIGN_WARNINGS = (
 )
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class AsymptoticResult:
     """The notes' approximation to one mode, in dimensional form.
 
@@ -49,7 +49,7 @@ class AsymptoticResult:
     reason: str | None = None
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ModeResult:
     """A named mode: exact characteristics (None when the root was not found), asymptotic, identification.
 
@@ -67,7 +67,7 @@ class ModeResult:
     shape: shapes.ModeShape | None = None
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class MotionResult:
     """Exact roots [1/s] and eigenvectors (columns, state order of equations.py; None when a stack was analysed
     without them) of one motion."""
@@ -78,7 +78,7 @@ class MotionResult:
     note: str | None = None
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ConditionAnalysis:
     """Everything computed for one flight condition; renderers and rules only read it."""
 

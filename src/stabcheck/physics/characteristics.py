@@ -16,11 +16,11 @@ double amplitude T2 = 0.693/sigma).
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from stabcheck.physics import rows as by_columns
-from stabcheck.records import record
 
 LN2 = math.log(2.0)
 # A root whose imaginary part is below this fraction of its modulus is real.
@@ -55,7 +55,7 @@ def is_real(eigenvalue, tolerance: float = REAL_TOLERANCE):
     return np.abs(eigenvalue.imag) <= tolerance * np.abs(eigenvalue)
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Characteristics:
     """What a mode's roots mean to a pilot; every time in s, frequency in rad/s.
 

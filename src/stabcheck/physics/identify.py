@@ -39,6 +39,8 @@ physics.readings'.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from stabcheck.physics import rows as by_columns
@@ -48,7 +50,6 @@ from stabcheck.physics.mode_codes import BASE, COUPLED_CODE, COVERS, MODE_NAMES,
 from stabcheck.physics.pairs import partners
 from stabcheck.physics.patterns import DISTANCE_INDEX, in_modes, pattern_tables
 from stabcheck.physics.words import NEAR_REPEATED, words_stack
-from stabcheck.records import record
 from stabcheck.vocabulary import LATERAL, LATERAL_MODES, LONGITUDINAL, LONGITUDINAL_MODES
 
 # Names other modules read from here (the codes and words are physics.mode_codes').
@@ -76,7 +77,7 @@ COUPLED_PRIOR = {LONGITUDINAL: 0.0, LATERAL: 1.0}
 SAME_DAMPING = 0.05
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class StackAssignment:
     """The naming of N conditions of one motion, as arrays.
 

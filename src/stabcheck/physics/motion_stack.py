@@ -14,6 +14,8 @@ as any row of a larger stack. References: SPEC sections 1.1-1.6; the modules nam
 
 from __future__ import annotations
 
+import dataclasses
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -22,14 +24,13 @@ from stabcheck.physics import asymptotic, axes, equations, identify, mode_codes,
 from stabcheck.physics import rows as by_columns
 from stabcheck.physics.characteristics import characteristics_modes
 from stabcheck.physics.eigenvectors import eig_stack
-from stabcheck.records import field_names, record
 from stabcheck.vocabulary import DUTCH_ROLL, MOTIONS, PHUGOID, ROLL_SPIRAL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
 
 if TYPE_CHECKING:
     from stabcheck.physics.stack import ConditionStack
 
 
-@record
+@dataclass
 class MotionStack:
     """One motion of a StackAnalysis: roots (N, 4) [1/s], eigenvectors (N, 4, 4) (columns; ``vectors`` in the
     file's axes, ``stability_vectors`` with u, w or p, r rotated to stability axes; None when not kept), the
@@ -267,7 +268,8 @@ def _scatter_tree(x, rows, n):
 
 def _scatter_motion(m: MotionStack, rows: np.ndarray, n: int) -> MotionStack:
     a = m.assignment
-    fields = {k: _scatter_tree(getattr(a, k), rows, n) for k in field_names(a) if k not in ("motion", "pattern_codes")}
+    names = [f.name for f in dataclasses.fields(a) if f.name not in ("motion", "pattern_codes")]
+    fields = {k: _scatter_tree(getattr(a, k), rows, n) for k in names}
     fields["pattern_codes"] = a.pattern_codes
     fields["unidentified"][np.setdiff1d(np.arange(n), rows)] = True
     present = np.zeros(n, bool)

@@ -9,6 +9,8 @@ physics.analysis uses. SPEC section 1.6.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 import numpy as np
 
 from stabcheck.physics.characteristics import REAL_TOLERANCE
@@ -26,7 +28,6 @@ from stabcheck.physics.mode_codes import (
     WORDS,
 )
 from stabcheck.physics.pairs import split_roots
-from stabcheck.records import field, record
 from stabcheck.vocabulary import (
     DUTCH_ROLL,
     LABEL,
@@ -43,7 +44,7 @@ from stabcheck.vocabulary import (
 )
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Assignment:
     """Root indices per mode, each mode's identification word, and what is left over.
 

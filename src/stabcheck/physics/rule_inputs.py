@@ -9,6 +9,7 @@ Zw (SPEC section 8; MIL-F-8785C section 6.2.5); |phi/beta|_d from the Dutch roll
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -16,7 +17,6 @@ import numpy as np
 from stabcheck.physics import rows as by_columns
 from stabcheck.physics.characteristics import characteristics_stack
 from stabcheck.physics.mode_codes import BASE, MODE_CODE, MODE_NAMES
-from stabcheck.records import record
 from stabcheck.vocabulary import ALL_MODE_NAMES, DUTCH_ROLL, MOTION_OF, MOTIONS
 
 if TYPE_CHECKING:
@@ -27,7 +27,7 @@ def _nan(n: int) -> np.ndarray:
     return np.full(n, np.nan)
 
 
-@record
+@dataclass
 class ModeArrays:
     """One mode in N conditions, as the rules read it: ``present`` (the mode is in the analysis' modes:
     its motion was analysed, or the coupled mode was found), ``found`` (exact characteristics known),
@@ -39,7 +39,7 @@ class ModeArrays:
     chars: dict
 
 
-@record
+@dataclass
 class RuleInputs:
     """The arrays every rule and the safety post-check read, for N conditions.
 

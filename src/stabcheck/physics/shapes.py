@@ -23,17 +23,17 @@ from __future__ import annotations
 
 import cmath
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from stabcheck.records import field, record
 from stabcheck.vocabulary import DUTCH_ROLL, PHUGOID
 
 LONGITUDINAL_COMPONENTS = ("u/V", "alpha", "q c/2V", "theta")
 LATERAL_COMPONENTS = ("beta", "p b/2V", "r b/2V", "phi")
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Ratio:
     """A complex ratio of two state components: magnitude [-] and phase [deg] of numerator over denominator."""
 
@@ -41,7 +41,7 @@ class Ratio:
     phase: float
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ModeShape:
     """A mode's normalised eigenvector.
 

@@ -27,6 +27,7 @@ References: SPEC sections 1.1-1.6; the modules named above.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -36,7 +37,6 @@ from stabcheck.physics.characteristics import characteristics_row
 from stabcheck.physics.mode_codes import MODE_CODE
 from stabcheck.physics.motion_stack import analyse_motion
 from stabcheck.physics.rule_inputs import RuleInputs
-from stabcheck.records import field, record
 from stabcheck.vocabulary import LATERAL_KEYS, LONGITUDINAL_KEYS, MOTION_OF, MOTIONS
 
 # Default chunk: conditions analysed together, so memory does not grow with N.
@@ -47,7 +47,7 @@ LONGITUDINAL_PARAMETERS = ("xu", "xw", "zu", "zw", "xq", "zq", "mu", "mw", "mq",
 LATERAL_PARAMETERS = ("yv", "yp", "yr", "lv", "nv", "lp", "lr", "np", "nr", "a_", "c_", "mu_s")
 
 
-@record(frozen=True)
+@dataclass(frozen=True)  # no slots: __getattr__ reads the instance's __dict__
 class ConditionStack:
     """N flight conditions as arrays (SPEC 1.1 units: any consistent set; angles in rad).
 
@@ -172,7 +172,7 @@ class ConditionStack:
         )
 
 
-@record
+@dataclass
 class StackAnalysis:
     """What analyse_stack computed for N conditions, arrays only (see the module docstring)."""
 

@@ -20,11 +20,11 @@ Nothing here imports matplotlib; ``draw_envelope`` draws with poles.sweep_map / 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from stabcheck.plots.figures import PlotError
-from stabcheck.records import record
 
 CLOUD_SAMPLES = 2000  # samples re-drawn for a cloud, over all grid points
 
@@ -108,7 +108,7 @@ def sweep_loci(envelope) -> dict:
     return _stack_by_mode(per_point)
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Cloud:
     """The re-drawn samples' exact roots: ``roots`` {mode: complex (n, k)} [1/s], ``samples`` per grid point,
     ``points`` grid points, ``evaluated`` conditions analysed, ``skipped`` samples without roots, ``seed``."""

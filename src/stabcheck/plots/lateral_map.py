@@ -18,10 +18,10 @@ modes stable", "spiral unstable" (lecture notes section 1.6, Fig. 5). The comput
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
-from stabcheck.records import record
 from stabcheck.vocabulary import DUTCH_ROLL, LABEL, ROLL_SPIRAL, SPIRAL
 
 DUTCH_UNSTABLE = "Dutch roll unstable"
@@ -30,7 +30,7 @@ SPIRAL_UNSTABLE = "spiral unstable"
 BOTH_UNSTABLE = "Dutch roll and spiral unstable"
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class LateralGrid:
     """The exact lateral roots' summary on a grid: x (nx,), y (ny,), and (ny, nx) arrays [1/s]."""
 

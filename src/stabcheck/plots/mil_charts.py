@@ -19,9 +19,10 @@ check can never disagree about where a Level ends:
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from stabcheck.records import record
 from stabcheck.rules.mil import dutch_roll as mil_dutch_roll
 from stabcheck.rules.mil.levels import LEVELS, Grading
 
@@ -29,7 +30,7 @@ LEVEL_COLOURS = {1: "#cfe8cf", 2: "#fbefc4", 3: "#f6d2d2"}
 LEVEL_HATCHES = {1: "", 2: "..", 3: "//"}
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Region:
     """Level ``level``'s rectangle on the CAP chart: zeta [-] and CAP [1/(g s^2)] ranges; None = unbounded.
 

@@ -12,10 +12,9 @@ from __future__ import annotations
 import errno
 import importlib
 import os
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
-
-from stabcheck.records import record
 
 FORMATS = {
     "table": "stabcheck.report.table",
@@ -27,7 +26,7 @@ FORMATS = {
 }
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class RenderOptions:
     """How a report is written: the profile named in it, the table's optional parts, and where the table goes.
 

@@ -11,8 +11,8 @@ Level changed. Renderers (table, json, github) only read a Diff. ``Diff.exit_cod
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass
 
-from stabcheck.records import record
 from stabcheck.report.github import command
 from stabcheck.report.json_report import characteristics_dict, number
 from stabcheck.text_safety import json_safe, printable
@@ -31,7 +31,7 @@ QUANTITIES = (
 _WORD = {True: "pass", False: "fail", None: "not evaluated"}
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ModeDelta:
     """One mode in both revisions: exact characteristics (None when absent or not identified) and
     ``deltas`` quantity -> new − old [its unit], None where either value is absent."""
@@ -42,7 +42,7 @@ class ModeDelta:
     deltas: dict
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class VerdictChange:
     """A rule whose verdict (passed True/False/None) or Level differs between the revisions."""
 
@@ -64,7 +64,7 @@ class VerdictChange:
         return self.old_passed is False and self.new_passed is True
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class ConditionDiff:
     """A pair of matched conditions; ``matched_by`` "name" or "position"; ``line`` of the NEW condition."""
 
@@ -78,7 +78,7 @@ class ConditionDiff:
     line: int | None
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Diff:
     """What changed from ``old_path`` to ``new_path``; ``errors`` (path, text) of files that could not be checked."""
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 
 from stabcheck import __version__
@@ -215,7 +216,7 @@ def json_report(results, profile: str = "notes") -> dict:
 
 def document(results, profile: str = "notes", lazy: bool = False) -> dict:
     """The JSON document of SPEC section 4.2 as a value, strings as the files and results give them; ``lazy``:
-    grid points as report.json_text.Items, built as they are written."""
+    grid points as report.points_json.Items, built as they are written."""
     files = []
     for r in results:
         files.append(
@@ -238,17 +239,23 @@ def document(results, profile: str = "notes", lazy: bool = False) -> dict:
 
 
 def render_report(results, options) -> str:
-    """The JSON document as text (report.json_text.dumps: json.dumps's indented text of json_report, never NaN).
-    Registered in report.FORMATS."""
-    from stabcheck.report.json_text import dumps
+    """The JSON document as text: json.dumps of json_report, indented, UTF-8 kept, never NaN. Registered in
+    report.FORMATS."""
+    return json.dumps(json_report(results, options.profile), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
 
-    return dumps(document(results, options.profile)) + "\n"
+
+FLUSH = 1 << 16  # text pieces of the encoder held before they are handed to the sink
 
 
 def write_report(results, options, sink) -> None:
-    """The JSON document written to ``sink`` piece by piece (report.json_text.dump), each swept condition's grid
-    points built part by part as they are written; the same text as render_report."""
-    from stabcheck.report.json_text import dump
-
-    dump(document(results, options.profile, lazy=True), sink)
-    sink("\n")
+    """The JSON document written to ``sink`` piece by piece (json.JSONEncoder.iterencode), each swept
+    condition's grid points built part by part as they are written; the same text as render_report."""
+    encoder = json.JSONEncoder(indent=2, ensure_ascii=False, allow_nan=False)
+    pieces: list[str] = []
+    for piece in encoder.iterencode(json_safe(document(results, options.profile, lazy=True))):
+        pieces.append(piece)
+        if len(pieces) >= FLUSH:
+            sink("".join(pieces))
+            pieces.clear()
+    pieces.append("\n")
+    sink("".join(pieces))

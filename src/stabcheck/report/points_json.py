@@ -13,6 +13,7 @@ import numpy as np
 
 from stabcheck.report.json_report import characteristics_dict, number
 from stabcheck.rules.base import FAIL, NOT_EVALUATED, PASS
+from stabcheck.text_safety import json_safe
 
 QUANTITIES = ("natural_frequency", "damping_ratio", "period", "time_to_half", "time_to_double", "time_constant")
 
@@ -130,14 +131,33 @@ def column_point_dicts(part) -> list[dict]:
     return out
 
 
+class Items(list):
+    """A JSON array of ``count`` items that ``make()`` yields when json's encoder walks it (a swept condition's
+    grid points, built part by part as they are written), each made safe to encode (text_safety.json_safe).
+    A list to the encoder, which takes its length and iterates it; nothing is stored in it."""
+
+    def __init__(self, make, count: int):
+        super().__init__()
+        self.make, self.length = make, count
+
+    def __len__(self) -> int:
+        return self.length
+
+    def __bool__(self) -> bool:
+        return self.length > 0
+
+    def __iter__(self):
+        return map(json_safe, self.make())
+
+
 def _point_records(envelope):
     for part in envelope.points.parts:
         yield from column_point_dicts(part) if hasattr(part, "mode_columns") else map(point_dict, part.points)
 
 
 def envelope_dict(envelope, lazy: bool = False) -> dict:
-    """The keys a swept or uncertain condition adds to its record; ``lazy``: the points as a
-    report.json_text.Items that builds their records part by part as they are written."""
+    """The keys a swept or uncertain condition adds to its record; ``lazy``: the points as an Items that builds
+    their records part by part as they are written."""
     out: dict = {"sweep": {path: list(values) for path, values in envelope.axes}}
     if envelope.parameters:
         out["uncertainty"] = {
@@ -150,8 +170,6 @@ def envelope_dict(envelope, lazy: bool = False) -> dict:
         }
     out["points_passed"] = envelope.passed
     if lazy:
-        from stabcheck.report.json_text import Items
-
         out["points"] = Items(lambda: _point_records(envelope), len(envelope.points))
     else:
         out["points"] = list(_point_records(envelope))

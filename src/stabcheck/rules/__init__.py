@@ -9,8 +9,7 @@ data (stabcheck/data/profiles.yaml, read by stabcheck.config): a rule's limits
 live there only.
 
 To add a rule: declare it (in rules/notes.py, or a module of its own listed in
-``RULES`` below), give its options in profiles.yaml and list it in a profile, then write
-data/profiles.json again (tests.test_config.write_profiles_json).
+``RULES`` below), give its options in profiles.yaml and list it in a profile.
 """
 
 from __future__ import annotations

@@ -10,10 +10,10 @@ analysis, options, grading)`` writes the message of one row, only when a report 
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from stabcheck.records import field, record
 from stabcheck.vocabulary import (
     LABEL,
     MOTION_OF,
@@ -33,7 +33,7 @@ AMBIGUOUS = -3  # the mode could not be separated from another: fails
 PASS, FAIL, NOT_EVALUATED = 1, 0, -1
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Rule:
     """A rule's declarative head and its vectorised test.
 
@@ -66,7 +66,7 @@ class Rule:
         return self.evaluate_stack(inputs, self, options, grades).check(0, analysis, options, grading)
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Check:
     """One rule's verdict on one flight condition.
 
@@ -97,7 +97,7 @@ def _none(x) -> float | None:
     return None if np.isnan(x) else x
 
 
-@record
+@dataclass
 class Verdicts:
     """One rule on N conditions, as arrays.
 

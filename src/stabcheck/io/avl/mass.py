@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import dataclass
 
 from stabcheck.io.avl.text import AvlError, parse_number
 from stabcheck.io.problems import Problem
-from stabcheck.records import record
 
 # Unit names a .mass file may give after its Lunit, Munit, Tunit numbers, in SI.
 FOOT = 0.3048  # m, exact
@@ -29,7 +29,7 @@ _UNIT_LINES = {"Lunit": LENGTH_UNITS, "Munit": MASS_UNITS, "Tunit": TIME_UNITS}
 MASS_COLUMNS = ("mass", "x", "y", "z", "Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz")
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class MassFile:
     """The totals of an AVL mass file, in SI.
 

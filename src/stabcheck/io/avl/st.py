@@ -12,10 +12,10 @@ M. Drela and H. Youngren, AVL 3.30 User Primer (avl_doc.txt), section "Output" (
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass, field
 
 from stabcheck.io.avl.text import AvlError, parse_number
 from stabcheck.io.problems import Problem
-from stabcheck.records import field, record
 
 # AVL's stability-axis derivative -> stabcheck's ``coefficients`` key (SPEC section 2.1).
 # AVL's rates are p' b/2V, q' c/2V, r' b/2V and its Cl', Cn' are stability-axis moments,
@@ -46,7 +46,7 @@ _CONTROL = re.compile(r"^(?P<coefficient>CDff|CL|CY|CD|Cl|Cm|Cn|e)(?P<slot>d\d+)
 _SLOT = re.compile(r"^d\d+$")
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class StFile:
     """One run case of AVL's ``ST`` output.
 

@@ -11,18 +11,18 @@ Envelope).
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from types import SimpleNamespace
 
 import numpy as np
 
-from stabcheck.records import record
 from stabcheck.rules.base import FAIL, PASS, Rule, Verdicts, find_mode
 from stabcheck.vocabulary import CATEGORIES, CLASSES, LEVELS, PHUGOID, ROLL_SPIRAL, THIRD_OSCILLATORY, WORSE_THAN_3
 
 NOTED = 100  # case: a passing note (no measured value)
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Grading:
     """The aircraft Class, the condition's flight-phase Category and the Level the gate requires."""
 
@@ -35,7 +35,7 @@ class Grading:
         return f"Cat. {self.category}, Class {self.aircraft_class}"
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class GradingStack:
     """Grading of N conditions: Class and Category codes (N,) (index into vocabulary.CLASSES, CATEGORIES;
     -1 when not given) and the required Level (one per run)."""

@@ -16,7 +16,8 @@ non-UTF-8 bytes into U+DC80..U+DCFF) or characters XML 1.0 cannot hold.
 - ``spreadsheet_cell``: a CSV cell a spreadsheet never runs as a formula (OWASP, CSV injection): a
   leading ``=``, ``+``, ``-``, ``@``, tab or CR gets a ``'`` before it, a number excepted.
 - ``json_safe``: every string in a JSON-ready value with lone surrogates escaped,
-  so ``json.dumps(..., ensure_ascii=False)`` always encodes to valid UTF-8.
+  so ``json.dumps(..., ensure_ascii=False)`` always encodes to valid UTF-8 (the
+  JSON report and the diff's JSON apply it to the document they encode).
 """
 
 from __future__ import annotations
@@ -101,6 +102,6 @@ def json_safe(value):
         return no_surrogates(value)
     if isinstance(value, dict):
         return {json_safe(k) if isinstance(k, str) else k: json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
+    if type(value) is list or type(value) is tuple:
         return [json_safe(v) for v in value]
-    return value
+    return value  # a number, None, or a lazily built array whose items are made safe as they are made

@@ -10,6 +10,8 @@ loader's problem text. Its numbers agree with the same condition written out by 
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from stabcheck.envelope.grid import point_name
@@ -18,11 +20,10 @@ from stabcheck.io.conditions import derivatives_row, resolve, row
 from stabcheck.io.problems import Problem
 from stabcheck.model import FlightCondition, Mass
 from stabcheck.physics.stack import KEYS, ConditionStack
-from stabcheck.records import record
 from stabcheck.vocabulary import MOTIONS
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class BuiltPoints:
     """``stack``: the ConditionStack of the valid rows, in order; ``valid`` (P,) bool; ``problems``: row index ->
     the loader's problem text ("; "-joined messages) for each row that is not valid."""

@@ -7,17 +7,18 @@ converts a condition written out by hand (io.conditions.resolve).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from stabcheck.io.conditions import Written
 from stabcheck.io.envelope_paths import Context
 from stabcheck.io.envelope_spec import Envelope, parse_envelope
 from stabcheck.io.problems import Checker
-from stabcheck.records import record
 from stabcheck.vocabulary import BLOCK_KEYS
 
 _AIR_DATA = ("V", "rho", "altitude")
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class EnvelopeSource:
     """A swept or uncertain condition: its parsed ``sweep``/``uncertainty`` (envelope.spec.Envelope), the
     held-derivatives warning (or None), the condition as written (``mapping``, at ``index`` of the file's

@@ -8,7 +8,7 @@ then the hint).
 
 from __future__ import annotations
 
-from stabcheck.records import record
+from dataclasses import dataclass
 
 SINGULAR = "singular"  # the mass matrix M of the equations cannot be inverted (numpy.linalg.solve)
 NO_CONVERGENCE = "no-convergence"  # LAPACK's eigenvalue iteration did not converge
@@ -29,7 +29,7 @@ _HINT = {
 }
 
 
-@record(frozen=True)  # a frozen dataclass (stabcheck.records)
+@dataclass(frozen=True, slots=True)
 class Failure:
     """``kind``: one of KINDS; ``detail``: LAPACK's message, or the name of the first non-finite result."""
 

@@ -10,9 +10,8 @@ To add a format: a module with ``render_report``, a line here, its name in vocab
 from __future__ import annotations
 
 import importlib
+from dataclasses import dataclass
 from typing import Any
-
-from stabcheck.records import record
 
 FORMATS = {
     "table": "stabcheck.report.table",
@@ -24,7 +23,7 @@ FORMATS = {
 }
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class RenderOptions:
     """How a report is written: the profile named in it, the table's optional parts, and where the table goes.
 

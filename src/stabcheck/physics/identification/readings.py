@@ -9,13 +9,14 @@ physics.analysis uses. docs/physics.md §1.6.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 import numpy as np
 
 from stabcheck.physics.characteristics import REAL_TOLERANCE
 from stabcheck.physics.identification.identify import MARGIN, StackAssignment, identify_stack
 from stabcheck.physics.identification.mode_codes import BASE, COUPLED_CODE, MODE_NAMES, WORDS, Word
 from stabcheck.physics.identification.pairs import split_roots
-from stabcheck.records import field, record
 from stabcheck.vocabulary import (
     DUTCH_ROLL,
     LABEL,
@@ -32,7 +33,7 @@ from stabcheck.vocabulary import (
 )
 
 
-@record(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Assignment:
     """Root indices per mode, each mode's identification word, and what is left over.
 

@@ -13,8 +13,7 @@ import numpy as np
 
 from stabcheck.io.aircraft_file import load_file
 from stabcheck.physics import equations
-from stabcheck.physics.analysis import analyse
-from stabcheck.rules import run_profile
+from stabcheck.engine import check_conditions
 
 CASE = Path(__file__).parent.parent / "tests" / "data" / "reference" / "etkin-747-cruise.yaml"
 
@@ -25,7 +24,7 @@ def test_load_one_file(benchmark):
 
 def test_analyse_and_check_one_condition(benchmark):
     condition = load_file(CASE).conditions[0]
-    benchmark(lambda: run_profile(analyse(condition)))
+    benchmark(lambda: check_conditions([condition])[0].checks)
 
 
 def test_exact_roots_of_10000_conditions(benchmark):

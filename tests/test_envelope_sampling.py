@@ -9,12 +9,11 @@ import numpy as np
 import pytest
 
 from stabcheck import records
+from stabcheck.engine import check_conditions
 from stabcheck.envelope.sampling import BLOCK, distribution_of, draw, draw_chunk, wilson_interval
 from stabcheck.envelope.spec import Parameter, UncertaintySpec
 from stabcheck.io import forms
 from stabcheck.io.aircraft_file import load_text
-from stabcheck.physics.analysis import analyse
-from stabcheck.rules import run_profile
 
 SPEC = UncertaintySpec(
     samples=20_000,
@@ -144,7 +143,7 @@ def test_probability_of_a_rule_with_a_known_answer():
     passes = 0
     for clb in samples["coefficients.Clb"]:
         lateral = forms.coefficients_lateral({**coefficients, "Clb": float(clb)}, nominal.rho, nominal.V, 184.0, 33.4)
-        checks = run_profile(analyse(records.replace(nominal, lateral=lateral)))
+        checks = check_conditions([records.replace(nominal, lateral=lateral)])[0].checks
         passes += next(c for c in checks if c.rule == "spiral-time-to-double").passed is True
     p, low, high = wilson_interval(passes, spec.samples)
     assert low <= true_fraction <= high

@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 import yaml
 
+from stabcheck.engine import check_conditions
 from stabcheck.io.aircraft_file import load_text
 from stabcheck.physics.analysis import analyse
 from stabcheck.physics.characteristics import is_real
@@ -21,7 +22,6 @@ from stabcheck.physics.content import CONTENT_WINDOWS, content_fractions
 from stabcheck.physics.mode_codes import MODE_NAMES
 from stabcheck.physics.readings import identify_lateral
 from stabcheck.physics.shapes import lateral_scales, longitudinal_scales
-from stabcheck.rules import run_profile
 from tests.conftest import nonempty
 
 PATTERNS = Path(__file__).parent / "data" / "patterns"
@@ -81,7 +81,7 @@ def test_pattern_files_give_their_labels_and_checks(path):
     assert {n: m.identification for n, m in analysis.modes.items()} == expected["identification"]
     assert {n: len(m.indices) for n, m in analysis.modes.items()} == expected["roots"]
     assert sorted(n for n, m in analysis.modes.items() if m.ambiguous) == expected["ambiguous"]
-    assert {c.rule: c.passed for c in run_profile(analysis)} == expected["checks"]
+    assert {c.rule: c.passed for c in check_conditions([analysis.condition])[0].checks} == expected["checks"]
     for motion in ("longitudinal", "lateral"):
         accounted_once(analysis, motion)
 
@@ -91,7 +91,7 @@ def test_a_divergent_mode_never_passes_in_the_pattern_files():
         if path.name.endswith(".expected.yaml"):
             continue
         analysis = analyse(load_text(path.read_text()).conditions[0])
-        checks = {c.mode: c for c in run_profile(analysis) if c.rule.endswith("stable")}
+        checks = {c.mode: c for c in check_conditions([analysis.condition])[0].checks if c.rule.endswith("stable")}
         for name, mode in analysis.modes.items():
             if mode.exact is not None and mode.exact.max_real_part > 0 and name in checks:
                 assert checks[name].passed is False, (path.name, name)

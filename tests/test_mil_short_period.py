@@ -9,7 +9,7 @@ import math
 
 import pytest
 
-from tests.builders import analysis, inside_level, outside_level, pair, run
+from tests.builders import V_LONGITUDINAL, G, analysis, inside_level, longitudinal, outside_level, pair, run
 
 STEP = 1e-3
 # Table IV: (min, max) of zeta_sp per Level; None = no maximum.
@@ -138,8 +138,11 @@ def test_frequency_message_and_limit():
     assert check.unit == "rad/s"
 
 
-def test_frequency_without_lift_slope_fails_clearly():
-    a = analysis("short_period", pair(0.5, 1.0))
-    a.condition.CLa = None
-    check = run("mil-short-period-frequency", a)
-    assert check.passed is False and "CLa" in check.message
+def test_frequency_without_lift_slope_takes_n_alpha_from_zw():
+    # No CLa: n/alpha = -Zw V / (m g) from the stability-axis Zw (SPEC section 8), here the realised Zw.
+    roots = pair(0.5, 3.0)
+    zw = longitudinal(short_period=roots)["Zw"]
+    check = run("mil-short-period-frequency", analysis("short_period", roots, n_alpha=None))
+    load = -zw * V_LONGITUDINAL / G  # m = 1
+    assert dict(check.details) == {"n_alpha": pytest.approx(load, rel=1e-12), "n_alpha_source": "Zw"}
+    assert check.message.endswith("from the stability-axis Zw (no CLa given)") and f"n/α {load:.3g}" in check.message

@@ -12,10 +12,15 @@ import numpy as np
 import pytest
 
 from stabcheck.physics import equations
-from stabcheck.physics.characteristics import characteristics
+from stabcheck.physics.characteristics import characteristics_row, characteristics_stack
 from stabcheck.physics.readings import identify_lateral, identify_longitudinal
 
 RTOL = 1e-9  # eigen-decomposition of a well-conditioned 4x4 system
+
+
+def characteristics(roots):
+    """The Characteristics of one mode's roots: row 0 of characteristics_stack on a one-row stack."""
+    return characteristics_row(characteristics_stack(np.array([roots], complex)), 0)
 
 
 def pair(omega_n, zeta):

@@ -12,13 +12,11 @@ from pathlib import Path
 
 import numpy as np
 
-from stabcheck import records
 from stabcheck.config import default_config
-from stabcheck.engine import check_file
+from stabcheck.engine import check_conditions, check_file
 from stabcheck.io.aircraft_file import load_file
 from stabcheck.physics.analysis import analyse
 from stabcheck.physics.readings import identify_longitudinal
-from stabcheck.rules import run_profile
 from stabcheck.rules.mil.levels import Grading
 
 DATA = Path(__file__).parent / "data"
@@ -30,7 +28,9 @@ def _analysis(path):
 
 
 def _checks(analysis, profile="notes", grading=None):
-    return {c.rule: c for c in run_profile(analysis, default_config(profile), grading)}
+    """The checks of the analysis' condition as the engine makes them (a stack of one)."""
+    result = check_conditions([analysis.condition], default_config(profile), grading)[0]
+    return {c.rule: c for c in result.checks}
 
 
 def test_case1_747_strong_yaw_damper_is_named():
@@ -118,14 +118,17 @@ def test_case6_condition_level_is_4_when_a_check_fails_without_level():
     assert condition.passed is False and condition.level == 4
 
 
-def test_case7_roll_spiral_rule_fails_on_unidentified_lateral_roots():
-    # With the lateral roots unnamed, "no coupled oscillation" cannot be claimed: mil-roll-spiral fails.
-    analysis = _analysis(NAMING / "b747-yaw-damper.yaml")
-    lateral = records.replace(analysis.lateral, unidentified=(0, 1, 2, 3))
-    modes = {n: m for n, m in analysis.modes.items() if n not in ("dutch_roll", "roll_subsidence", "spiral")}
-    broken = records.replace(analysis, lateral=lateral, modes=modes)
-    check = _checks(broken, "mil-f-8785c", Grading("III", "B"))["mil-roll-spiral"]
+def test_case7_roll_spiral_rule_fails_when_roll_and_spiral_cannot_be_told_apart():
+    # Two real lateral roots of 1e-6 and -1e-9 1/s beside the Dutch roll (tests.builders): either may be the roll,
+    # so "no coupled oscillation" cannot be claimed: mil-roll-spiral fails.
+    from tests.builders import analysis, run
+
+    analysed = analysis("roll_spiral", [1e-6, -1e-9])
+    view = analysed.view(0)
+    assert view.modes["roll_subsidence"].ambiguous and view.modes["spiral"].ambiguous
+    check = run("mil-roll-spiral", analysed, "B", "III")
     assert check.passed is False and check.level == 4
+    assert check.message.startswith("cannot tell whether a roll–spiral oscillation is present: roll_subsidence")
 
 
 def test_case8_third_oscillatory_pair_judged_with_truthful_messages():

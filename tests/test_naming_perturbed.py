@@ -23,10 +23,10 @@ import numpy as np
 import yaml
 
 from stabcheck.config import default_config
+from stabcheck.engine import check_conditions
 from stabcheck.io.aircraft_file import load_text
 from stabcheck.physics.analysis import analyse
 from stabcheck.physics.characteristics import is_real
-from stabcheck.rules import run_profile
 from stabcheck.rules.mil.levels import Grading
 from stabcheck.vocabulary import MOTION_OF
 from tests.conftest import nonempty
@@ -118,8 +118,8 @@ def test_perturbed_published_aircraft_are_named_and_safe(capsys):
         with np.errstate(all="ignore"):
             analysis = analyse(condition)
         total += 1
-        notes = run_profile(analysis)
-        mil = run_profile(analysis, default_config("mil-f-8785c"), grading)
+        notes = check_conditions([condition])[0].checks
+        mil = check_conditions([condition], default_config("mil-f-8785c"), grading)[0].checks
         for mode_name, mode in analysis.modes.items():
             kinds[(mode_name, mode.identification + (" ambiguous" if mode.ambiguous else ""))] += 1
         by_rule = {c.rule: c for c in notes}

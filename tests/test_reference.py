@@ -64,8 +64,8 @@ def test_mode_characteristics_match_published(case):
 @pytest.mark.parametrize("case", CASES)
 def test_reference_cases_pass_every_notes_rule(case):
     """Each .expected.yaml says: all pass under profile notes."""
-    from stabcheck.rules import run_profile
+    from stabcheck.engine import check_conditions
 
     assert _expected(case)["checks"] == "all pass under profile notes"
-    checks = run_profile(_analysis(case))
+    checks = check_conditions([_analysis(case).condition])[0].checks
     assert [c.rule for c in checks if c.passed is not True] == []

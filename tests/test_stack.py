@@ -25,7 +25,6 @@ import stabcheck
 from stabcheck import engine, records
 from stabcheck.config import default_config, load_config
 from stabcheck.io.aircraft_file import load_file
-from stabcheck.physics.motion_stack import python_quotient
 from stabcheck.physics.stack import ConditionStack, analyse_stack
 from stabcheck.report.json_report import condition_dict
 from stabcheck.rules import Grading
@@ -82,23 +81,39 @@ def test_reports_equal_those_of_the_per_condition_engine(golden, monkeypatch):
     _assert_same_report(got, expected)
 
 
-def _assert_same_report(got, expected, where: str = "") -> None:
-    """Equal documents: every key, text, flag and Level exactly; numbers to 1e-9 relative (the goldens were
-    written on one machine: another Python's numpy or LAPACK build may round the last bits of a root
-    differently, which is not the stacked engine's doing; the one-by-one against stacked tests below compare
-    bit for bit within one run)."""
-    if isinstance(expected, dict):
-        assert isinstance(got, dict) and set(got) == set(expected), where
-        for key in expected:
-            _assert_same_report(got[key], expected[key], f"{where}.{key}")
-    elif isinstance(expected, list):
-        assert isinstance(got, list) and len(got) == len(expected), where
-        for i, (a, b) in enumerate(zip(got, expected, strict=True)):
-            _assert_same_report(a, b, f"{where}[{i}]")
-    elif isinstance(expected, float):
-        assert isinstance(got, (int, float)) and got == pytest.approx(expected, rel=1e-9, abs=1e-12), where
-    else:
-        assert got == expected, where
+# The documented tolerances (README, Development): a golden output's numbers to 1e-9 relative (the goldens were
+# written on one machine: another numpy or LAPACK build may round the last bits of a root differently); a
+# condition analysed alone and inside a larger stack to 1e-12 relative. Texts, verdicts, names, Levels: exactly.
+GOLDEN_RTOL = 1e-9
+STACK_RTOL = 1e-12
+
+
+def _split(document, numbers: list):
+    """The document with every float replaced by a marker, its floats appended to ``numbers`` in order."""
+    if isinstance(document, dict):
+        return {key: _split(value, numbers) for key, value in document.items()}
+    if isinstance(document, list):
+        return [_split(value, numbers) for value in document]
+    if isinstance(document, float):
+        numbers.append(document)
+        return "<number>"
+    return document
+
+
+def _assert_same_report(got, expected, where: str = "", rel: float = GOLDEN_RTOL) -> None:
+    """Equal documents: every key, text, flag and Level exactly; numbers to ``rel`` relative (and ``rel`` times
+    1e-3 absolute, for numbers that are rounding about zero); NaN where NaN."""
+    a: list = []
+    b: list = []
+    assert _split(got, a) == _split(expected, b), where
+    np.testing.assert_allclose(np.array(a, float), np.array(b, float), rtol=rel, atol=rel * 1e-3, err_msg=where)
+
+
+def _same_result(a, b, where) -> None:
+    """Two ConditionResults agree: their documents to STACK_RTOL, failures exactly."""
+    assert a.failure == b.failure, where
+    got, expected = (json.loads(json.dumps(condition_dict(r), allow_nan=True)) for r in (a, b))
+    _assert_same_report(got, expected, where, STACK_RTOL)
 
 
 def _perturbed_conditions(count: int, seed: int) -> list:
@@ -138,10 +153,9 @@ def test_one_by_one_equals_one_stack_across_chunks(profile):
     alone = [engine.check_conditions([c], config, grading)[0] for c in conditions]
     stacked = engine.check_conditions(conditions, config, grading, chunk=97)  # 16 chunk boundaries crossed
     assert len(stacked) == len(alone)
-    for a, b in zip(alone, stacked, strict=True):
-        assert a.failure == b.failure
+    for i, (a, b) in enumerate(zip(alone, stacked, strict=True)):
         assert b.name == a.name  # order preserved
-        assert json.dumps(condition_dict(a), allow_nan=True) == json.dumps(condition_dict(b), allow_nan=True)
+        _same_result(b, a, i)
     words = {m.identification for r in stacked for m in r.modes.values()}
     assert {"normal", "split", "overdamped"} <= words  # the perturbations do reach other patterns
 
@@ -152,17 +166,17 @@ def test_chunking_and_jobs_do_not_change_any_result():
     reference = [condition_dict(r) for r in engine.check_conditions(conditions, config, grading)]
     for chunk, jobs in ((1, 1), (33, 1), (64, 2), (1000, 0)):
         got = [condition_dict(r) for r in engine.check_conditions(conditions, config, grading, chunk=chunk, jobs=jobs)]
-        assert json.dumps(got) == json.dumps(reference), (chunk, jobs)
+        _assert_same_report(got, reference, f"chunk {chunk}, jobs {jobs}", STACK_RTOL)
     stack = ConditionStack.from_conditions(conditions)
     whole = engine.evaluate_stack(stack, config, grading)
     for chunk, jobs in ((50, 1), (77, 2)):
         part = engine.evaluate_stack(stack, config, grading, chunk=chunk, jobs=jobs)
         for rule, arrays in whole.checks.items():
             for key, value in arrays.items():
-                np.testing.assert_array_equal(part.checks[rule][key], value)
+                np.testing.assert_allclose(part.checks[rule][key], value, rtol=STACK_RTOL, atol=STACK_RTOL * 1e-3)
         for mode, arrays in whole.modes.items():
             for key, value in arrays.items():
-                np.testing.assert_array_equal(part.modes[mode][key], value)
+                np.testing.assert_allclose(part.modes[mode][key], value, rtol=STACK_RTOL, atol=STACK_RTOL * 1e-3)
 
 
 def test_arrays_agree_with_the_views():
@@ -206,8 +220,7 @@ def test_a_singular_condition_affects_only_its_own_row():
     for i, result in enumerate(stacked):
         if i in (17, 40):
             continue
-        alone = engine.check_conditions([conditions[i]], config, grading)[0]
-        assert json.dumps(condition_dict(result)) == json.dumps(condition_dict(alone)), i
+        _same_result(result, engine.check_conditions([conditions[i]], config, grading)[0], i)
 
 
 def test_a_singular_file_condition_is_the_file_error_it_was(tmp_path):
@@ -221,22 +234,31 @@ def test_a_singular_file_condition_is_the_file_error_it_was(tmp_path):
     assert "the equations cannot be solved (Singular matrix)" in str(result.error)
 
 
-def test_python_quotient_is_pythons_complex_division():
-    rng = np.random.default_rng(0)
-    a = rng.normal(size=5000) + 1j * rng.normal(size=5000)
-    b = (rng.normal(size=5000) + 1j * rng.normal(size=5000)) * 10.0 ** rng.uniform(-8, 8, 5000)
-    expected = np.array([complex(x) / complex(y) for x, y in zip(a, b, strict=True)])
-    assert np.array_equal(python_quotient(a, b), expected)
+def _close(a, b, what) -> None:
+    """Equal to STACK_RTOL relative; a number that is rounding about zero relative to the largest of ``b``."""
+    scale = np.nanmax(np.abs(np.atleast_1d(b)), initial=0.0)
+    np.testing.assert_allclose(a, b, rtol=STACK_RTOL, atol=STACK_RTOL * scale, err_msg=what)
 
 
-def test_analysis_of_a_stack_keeps_rows_independent_of_the_stack_size():
+def test_a_condition_alone_and_inside_a_larger_stack_agree_to_1e_12():
+    """The documented tolerance: roots, n/alpha, |phi/beta|_d and every mode's characteristics of a condition
+    analysed as a stack of one equal those of its row in a stack of 300, to a relative 1e-12."""
     conditions = _perturbed_conditions(300, seed=21)
     big = analyse_stack(ConditionStack.from_conditions(conditions))
     for i in (0, 1, 150, 299):
         one = analyse_stack(ConditionStack.from_conditions([conditions[i]]))
+        _close(big.n_alpha[i], one.n_alpha[0], f"{i} n_alpha")
+        assert big.n_alpha_source[i] == one.n_alpha_source[0]
         for motion in big.motions:
             if motion in one.motions:
-                np.testing.assert_array_equal(big.motions[motion].roots[i], one.motions[motion].roots[0])
+                m, o = big.motions[motion], one.motions[motion]
+                _close(m.roots[i], o.roots[0], f"{i} {motion}")
+                if m.phi_over_beta is not None:
+                    _close(m.phi_over_beta[i], o.phi_over_beta[0], f"{i} phi/beta")
+                np.testing.assert_array_equal(m.assignment.mode[i], o.assignment.mode[0])
+                for code, chars in m.exact.items():
+                    for key in ("sigma", "natural_frequency", "damping_ratio", "period", "time_to_double"):
+                        _close(chars[key][i], o.exact[code][key][0], f"{i} {motion} {code} {key}")
 
 
 def test_json_run_imports_neither_rich_nor_scipy_nor_matplotlib():

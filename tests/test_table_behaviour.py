@@ -7,10 +7,11 @@ import math
 import re
 from types import SimpleNamespace
 
+import numpy as np
 from rich.console import Console
 
 from stabcheck import engine
-from stabcheck.physics.characteristics import NEUTRAL_TOLERANCE, characteristics
+from stabcheck.physics.characteristics import NEUTRAL_TOLERANCE, characteristics_row, characteristics_stack
 from stabcheck.report.table import FOOTNOTE, _time, _unidentified_rows, fmt_error, render, summary
 from tests.conftest import DATA, REFERENCE
 
@@ -33,12 +34,15 @@ def test_the_asymptotic_error_is_capped():
 
 def test_a_near_neutral_root_is_neutral_not_a_divergence():
     # spiral root 2e-16 beside a roll root of -1 1/s: rounding, not a time to double of ln2/2e-16 = 3.5e15 s
+    def characteristics(roots, scale=None):  # one row of characteristics_stack
+        return characteristics_row(characteristics_stack(np.array([roots]), scale=scale), 0)
+
     raw = characteristics([2e-16 + 0j])
     assert raw.time_to_double == math.log(2) / 2e-16  # without the motion's scale it would be judged divergent
-    neutral = characteristics([2e-16 + 0j], scale=1.0)
+    neutral = characteristics([2e-16 + 0j], scale=[1.0])
     assert neutral.neutral and neutral.max_real_part == 0.0 and neutral.time_to_double is None
     assert _time(neutral) == "neutral"
-    kept = characteristics([10 * NEUTRAL_TOLERANCE + 0j], scale=1.0)  # above the tolerance: a real (slow) divergence
+    kept = characteristics([10 * NEUTRAL_TOLERANCE + 0j], scale=[1.0])  # above the tolerance: a real (slow) divergence
     assert not kept.neutral and kept.time_to_double == math.log(2) / (10 * NEUTRAL_TOLERANCE)
 
 

@@ -37,6 +37,7 @@ from stabcheck.physics.analysis import ConditionAnalysis
 from stabcheck.physics.stack import CHUNK, ConditionStack, StackAnalysis, analyse_stack, chunks
 from stabcheck.records import field, record
 from stabcheck.rules import Check, Grading, GradingStack, checks_of, evaluate_rules
+from stabcheck.rules.inputs import RuleInputs
 from stabcheck.vocabulary import ALL_MODE_NAMES, CATEGORIES, CLASSES, WORSE_THAN_3
 
 
@@ -155,7 +156,7 @@ def _analyse_and_evaluate(stack: ConditionStack, config: Config, grading: Gradin
     """(StackAnalysis, its RuleInputs, every rule's Verdicts) of one chunk."""
     with np.errstate(all="ignore"):
         analysis = analyse_stack(stack, keep_vectors=keep_vectors)
-        inputs = analysis.rule_inputs()
+        inputs = RuleInputs.from_stack(analysis)
         verdicts = evaluate_rules(inputs, config, grading)
     return analysis, inputs, verdicts
 

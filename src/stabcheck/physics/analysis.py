@@ -8,11 +8,10 @@ physics.stack.StackAnalysis: the numbers are computed once, on stacks
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from stabcheck.model import FlightCondition, InputWarning
+from stabcheck.numbers import optional_float
 from stabcheck.physics import asymptotic, shapes, stack
 from stabcheck.physics.characteristics import Characteristics, characteristics_row
 from stabcheck.physics.motion_stack import MotionStack
@@ -80,7 +79,11 @@ class MotionResult:
 
 @record(frozen=True)
 class ConditionAnalysis:
-    """Everything computed for one flight condition; renderers and rules only read it."""
+    """Everything computed for one flight condition; renderers and rules only read it.
+
+    ``n_alpha`` [g/rad] (physics.stack.normal_load_factor) and ``phi_over_beta`` |phi/beta|_d [rad/rad] of the
+    Dutch roll: the stack's values of the row, None where unknown.
+    """
 
     condition: FlightCondition
     t_star: float
@@ -90,6 +93,8 @@ class ConditionAnalysis:
     longitudinal: MotionResult | None
     lateral: MotionResult | None
     warnings: tuple = field(default_factory=tuple)
+    n_alpha: float | None = None
+    phi_over_beta: float | None = None
 
 
 def _sign_warning(condition: FlightCondition, key: str, text: str, value: float) -> InputWarning:
@@ -100,24 +105,19 @@ def _sign_warning(condition: FlightCondition, key: str, text: str, value: float)
     return InputWarning(f"{text} (stability-axis {key} = {value:.4g}{source})", tuple(path), line, column)
 
 
-def _optional(x) -> float | None:
-    x = float(x)
-    return None if math.isnan(x) else x
-
-
 def _asymptotic_view(arrays: dict | None, i: int) -> AsymptoticResult:
     """Row i of a mode's asymptotic arrays (physics.asymptotic.asymptotic_arrays) as an AsymptoticResult."""
     if arrays is None:
         return AsymptoticResult(None, reason=asymptotic.NO_APPROXIMATION)
     if not arrays["defined"][i]:
         return AsymptoticResult(None, reason=arrays["reason"] or asymptotic.UNDEFINED)
-    frequency = _optional(arrays["frequency"][i])
+    frequency = optional_float(arrays["frequency"][i])
     reason = None if frequency is not None or not arrays["formula"] else arrays["reason"]
     return AsymptoticResult(
         characteristics_row(arrays["chars"], i),
         frequency,
-        _optional(arrays["damping"][i]),
-        _optional(arrays["error"][i]),
+        optional_float(arrays["damping"][i]),
+        optional_float(arrays["error"][i]),
         reason,
     )
 
@@ -190,7 +190,20 @@ def condition_view(sa: stack.StackAnalysis, i: int) -> ConditionAnalysis:
     for key, sign, text in SIGN_WARNINGS:
         if key in stability and stability[key] * sign > 0:
             warnings.append(_sign_warning(c, key, text, stability[key]))
-    return ConditionAnalysis(c, t_star, nd, stability, modes, motions[LONGITUDINAL], motions[LATERAL], tuple(warnings))
+    lateral = sa.motions.get(LATERAL)
+    ratio = None if lateral is None or lateral.phi_over_beta is None else lateral.phi_over_beta[i]
+    return ConditionAnalysis(
+        c,
+        t_star,
+        nd,
+        stability,
+        modes,
+        motions[LONGITUDINAL],
+        motions[LATERAL],
+        tuple(warnings),
+        optional_float(sa.n_alpha[i]),
+        optional_float(ratio),
+    )
 
 
 def analyse(condition: FlightCondition) -> ConditionAnalysis:

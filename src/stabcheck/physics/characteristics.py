@@ -19,6 +19,7 @@ import math
 
 import numpy as np
 
+from stabcheck.numbers import optional_float
 from stabcheck.physics import rows as by_columns
 from stabcheck.records import record
 
@@ -198,29 +199,15 @@ def _from_members(first: np.ndarray, second: np.ndarray, count: np.ndarray, pair
     return out
 
 
-def _optional(x) -> float | None:
-    x = float(x)
-    return None if math.isnan(x) else x
-
-
 def characteristics_row(arrays: dict, i: int) -> Characteristics:
     """The Characteristics view of row ``i`` of characteristics_stack arrays."""
     count = int(arrays["count"][i])
     return Characteristics(
         eigenvalues=tuple(complex(z) for z in arrays["eigenvalues"][i, :count]),
-        natural_frequency=_optional(arrays["natural_frequency"][i]),
-        damping_ratio=_optional(arrays["damping_ratio"][i]),
-        period=_optional(arrays["period"][i]),
-        time_to_half=_optional(arrays["time_to_half"][i]),
-        time_to_double=_optional(arrays["time_to_double"][i]),
-        time_constant=_optional(arrays["time_constant"][i]),
+        natural_frequency=optional_float(arrays["natural_frequency"][i]),
+        damping_ratio=optional_float(arrays["damping_ratio"][i]),
+        period=optional_float(arrays["period"][i]),
+        time_to_half=optional_float(arrays["time_to_half"][i]),
+        time_to_double=optional_float(arrays["time_to_double"][i]),
+        time_constant=optional_float(arrays["time_constant"][i]),
     )
-
-
-def characteristics(eigenvalues, scale: float | None = None) -> Characteristics:
-    """Characteristics of one mode from its roots (one real root, two real roots or a pair): a stack of one.
-
-    ``scale`` [1/s]: the largest |lambda| of the motion (see characteristics_stack), or None.
-    """
-    roots = np.asarray([complex(z) for z in eigenvalues], complex).reshape(1, -1)
-    return characteristics_row(characteristics_stack(roots, scale=None if scale is None else [scale]), 0)

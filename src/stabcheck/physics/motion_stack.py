@@ -8,8 +8,8 @@
     (identify.identify_stack) -> characteristics per mode (characteristics.characteristics_modes)
 
 and scatters the results back into arrays of all N rows (NaN, -1 or False where the motion is
-absent). As physics.stack, written so that a stack of one gives the same numbers, to the last bit,
-as any row of a larger stack. References: SPEC sections 1.1-1.6; the modules named above.
+absent). As physics.stack: a row gives the same numbers, to rounding, alone or in a larger stack.
+References: SPEC sections 1.1-1.6; the modules named above.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from stabcheck.physics import asymptotic, axes, equations, identify, mode_codes, nondimensional
+from stabcheck.physics import asymptotic, axes, equations, identify, mode_codes, nondimensional, shapes
 from stabcheck.physics import rows as by_columns
 from stabcheck.physics.characteristics import characteristics_modes
 from stabcheck.physics.eigenvectors import eig_stack
@@ -73,7 +73,7 @@ def _solve_rows(mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, error
     state[bad] = np.diag([-1.0, -2.0, -3.0, -4.0])
     try:
         values, vectors, _ = eig_stack(state)
-    except np.linalg.LinAlgError:  # no convergence in some row: find it (each row as a stack of one: the same bits)
+    except np.linalg.LinAlgError:  # no convergence in some row: find it (each row as a stack of one)
         values = np.empty((n, 4), complex)
         vectors = np.empty((n, 4, 4), complex)
         for k in range(n):
@@ -107,24 +107,9 @@ def _rotate(vectors: np.ndarray, alpha0: np.ndarray, rows: tuple) -> np.ndarray:
     return out
 
 
-def python_quotient(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """a / b for complex arrays, by the algorithm CPython uses for complex division (Smith's, dividing).
-
-    So a ratio computed on arrays equals, bit for bit, the one a Python ``complex`` division gives.
-    """
-    a, b = np.asarray(a, complex), np.asarray(b, complex)
-    with np.errstate(all="ignore"):
-        first = np.abs(b.real) >= np.abs(b.imag)
-        ratio = np.where(first, b.imag / b.real, b.real / b.imag)
-        denom = np.where(first, b.real + b.imag * ratio, b.real * ratio + b.imag)
-        real = np.where(first, (a.real + a.imag * ratio) / denom, (a.real * ratio + a.imag) / denom)
-        imag = np.where(first, (a.imag - a.real * ratio) / denom, (a.imag * ratio - a.real) / denom)
-    return real + 1j * imag
-
-
 def _phi_over_beta(motion: MotionStack, V: np.ndarray) -> np.ndarray:
     """|phi/beta|_d [rad/rad] of the Dutch roll from the eigenvector of its governing root (beta = v/V);
-    NaN when the Dutch roll is not found or the ratio is not finite (shapes.phi_over_beta on arrays)."""
+    NaN when the Dutch roll is not found or the ratio is not finite (shapes.phi_over_beta)."""
     mode = motion.assignment.mode
     member = mode == mode_codes.DUTCH_ROLL
     roots = motion.roots
@@ -138,13 +123,9 @@ def _phi_over_beta(motion: MotionStack, V: np.ndarray) -> np.ndarray:
         )
         best = np.where(better, k, best)
     vector = np.take_along_axis(motion.vectors, best[:, None, None], axis=2)[:, :, 0]
-    v, phi = vector[:, 0], vector[:, 3]
-    with np.errstate(all="ignore"):
-        beta = (v.real / V) + 1j * (v.imag / V)
-        ratio = python_quotient(phi, np.where(beta != 0, beta, 1.0))
-        magnitude = np.hypot(ratio.real, ratio.imag)
-    ok = by_columns.any4(member) & (beta != 0) & np.isfinite(ratio.real) & np.isfinite(ratio.imag)
-    return np.where(ok, magnitude, np.nan)
+    ratio = shapes.phi_over_beta(vector, V)
+    ok = by_columns.any4(member) & np.isfinite(ratio)
+    return np.where(ok, np.abs(ratio), np.nan)
 
 
 def analyse_motion(

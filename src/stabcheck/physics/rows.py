@@ -2,14 +2,12 @@
 
 numpy's reductions over a last axis of length 4 (``sum``, ``any``, ``all``, ``max`` with
 ``axis=-1``) cost ten times an elementwise operation on the same data; these give the
-same values, bit for bit, from a few elementwise operations:
+same values from a few elementwise operations:
 
-- a sum of floats is ((x0 + x1) + x2) + x3, the order numpy's reduction adds a short axis in;
+- a sum of floats adds the columns left to right (equal to numpy's sum to rounding);
 - a count of booleans is the int64 sum of the columns (numpy's default integer, as ``sum`` gives);
 - ``any`` and ``all`` of four booleans read the four bytes as one uint32 (numpy stores True as 1);
 - a maximum is a chain of ``np.maximum`` (NaN propagates as in ``max``).
-
-No NaN-specific or signed-zero behaviour is relied on beyond what is said for each function.
 """
 
 from __future__ import annotations
@@ -46,9 +44,7 @@ def count(mask: np.ndarray) -> np.ndarray:
 
 
 def total(x: np.ndarray) -> np.ndarray:
-    """x.sum(axis=-1) of floats, added left to right as numpy adds a short (< 8) axis."""
-    if x.shape[-1] >= 8:
-        return x.sum(axis=-1)
+    """x.sum(axis=-1) of floats (to rounding), the columns added left to right."""
     out = x[..., 0].copy()
     for k in range(1, x.shape[-1]):
         out += x[..., k]

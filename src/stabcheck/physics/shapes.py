@@ -81,15 +81,19 @@ def normalised_components(vector, scales, names) -> dict:
     return {name: _ratio(complex(z / reference)) for name, z in zip(names, scaled, strict=True)}
 
 
-def phi_over_beta(vector, V: float) -> complex:
-    """phi/beta of a lateral eigenvector (v, p, r, phi), with beta = v/V. [rad/rad]
+def phi_over_beta(vector, V):
+    """phi/beta of lateral eigenvectors (v, p, r, phi) on the last axis, with beta = v/V. [rad/rad]
 
     The Dutch roll's roll-to-sideslip ratio; MIL-F-8785C limits use |phi/beta|.
-    V true airspeed [m/s or ft/s]. Infinite when the mode has no sideslip.
+    V true airspeed [m/s or ft/s] (a scalar, or one per vector). Infinite when the mode has no sideslip.
+    The one place the ratio is computed: the mode shapes and the rules' |phi/beta|_d both read it.
     """
-    v, phi = complex(vector[0]), complex(vector[3])
-    beta = v / V
-    return phi / beta if beta != 0 else complex(math.inf, 0.0)
+    vector = np.asarray(vector, complex)
+    v, phi = vector[..., 0], vector[..., 3]
+    with np.errstate(all="ignore"):
+        beta = v / V
+        ratio = np.where(beta != 0, phi / np.where(beta != 0, beta, 1.0), complex(math.inf, 0.0))
+    return complex(ratio) if ratio.ndim == 0 else ratio
 
 
 def speed_over_pitch(vector, V: float) -> complex:

@@ -14,28 +14,26 @@ as array operations, and returns a ``StackAnalysis``: arrays only. A row whose
 equations cannot be solved (singular mass matrix, non-finite state matrix) is
 marked in ``error`` and affects no other row. ``StackAnalysis.view(i)`` builds the
 per-condition physics.analysis.ConditionAnalysis (modes, notes, shapes, warnings)
-of row i on demand; ``rule_inputs()`` gives the arrays the rules read.
+of row i on demand; the rules build the arrays they read from it (rules.inputs.RuleInputs.from_stack).
 
 Each motion goes through the pipeline in physics.motion_stack (``analyse_motion``, its
-``MotionStack``); the arrays the rules read are physics.rule_inputs'. Everything is written so
-that a stack of one gives the same numbers, to the last bit, as any row of a larger stack:
-``analysis.analyse(condition)`` is that stack of one.
+``MotionStack``). A row's results do not depend on the other rows of its stack beyond rounding: a
+condition analysed alone and inside a larger stack agree to a relative 1e-12 (tests/test_stack.py);
+``analysis.analyse(condition)`` is a stack of one.
 
 References: SPEC sections 1.1-1.6; the modules named above.
 """
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from stabcheck.numbers import optional_float
 from stabcheck.physics import nondimensional
 from stabcheck.physics import rows as by_columns
 from stabcheck.physics.characteristics import characteristics_row
 from stabcheck.physics.mode_codes import MODE_CODE
 from stabcheck.physics.motion_stack import analyse_motion
-from stabcheck.physics.rule_inputs import RuleInputs
 from stabcheck.records import field, record
 from stabcheck.vocabulary import LATERAL_KEYS, LONGITUDINAL_KEYS, MOTION_OF, MOTIONS
 
@@ -150,7 +148,7 @@ class ConditionStack:
         from stabcheck.model import FlightCondition, Mass, Reference
 
         f = {k: float(v[i]) for k, v in self.flight.items()}
-        opt = {k: (None if math.isnan(v) else v) for k, v in f.items()}
+        opt = {k: optional_float(v) for k, v in f.items()}
         blocks = {
             m: (dict(zip(KEYS[m], map(float, self.derivatives[m][i]), strict=True)) if self.present[m][i] else None)
             for m in MOTIONS
@@ -174,13 +172,16 @@ class ConditionStack:
 
 @record
 class StackAnalysis:
-    """What analyse_stack computed for N conditions, arrays only (see the module docstring)."""
+    """What analyse_stack computed for N conditions, arrays only (see the module docstring); ``n_alpha`` [g/rad] and
+    ``n_alpha_source`` (N,) from normal_load_factor."""
 
     stack: ConditionStack
     t_star: np.ndarray
     nondimensional: dict
     stability: dict
     motions: dict
+    n_alpha: np.ndarray
+    n_alpha_source: np.ndarray
     error: np.ndarray
     errors: dict = field(default_factory=dict)
     non_finite: dict = field(default_factory=dict)
@@ -203,10 +204,6 @@ class StackAnalysis:
 
         return condition_view(self, i)
 
-    def rule_inputs(self):
-        """The arrays the rules read (RuleInputs), with views for the messages."""
-        return RuleInputs.from_stack(self)
-
 
 def analyse_stack(stack: ConditionStack, keep_vectors: bool = True) -> StackAnalysis:
     """Exact and asymptotic modes of N conditions at once (see the module docstring).
@@ -226,10 +223,30 @@ def analyse_stack(stack: ConditionStack, keep_vectors: bool = True) -> StackAnal
             if stack.present[motion].any():
                 motions[motion], failed = analyse_motion(stack, motion, t_star, nd, stability, errors, keep_vectors)
                 bad |= failed
-    result = StackAnalysis(stack, t_star, nd, stability, motions, bad, errors)
+    n_alpha, source = normal_load_factor(f, stability.get("Zw", np.full(n, np.nan)))
+    result = StackAnalysis(stack, t_star, nd, stability, motions, n_alpha, source, bad, errors)
     result.non_finite = _non_finite(result)
     result.error = bad | np.isin(np.arange(n), list(result.non_finite))
     return result
+
+
+# Where n/alpha came from (StackAnalysis.n_alpha_source codes; -1: neither was given).
+N_ALPHA_SOURCES = ("CLa", "Zw")
+
+
+def normal_load_factor(flight: dict, Zw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """n/alpha [g/rad] per condition and its source code (N_ALPHA_SOURCES index, -1 for none).
+
+    rho V^2 S CL_alpha / (2 m g) from CL_alpha where given (MIL-F-8785C section 6.2.5), else -Zw V / (m g) from
+    the stability-axis Zw (SPEC section 8); NaN without either.
+    """
+    f = flight
+    with np.errstate(all="ignore"):
+        from_lift_slope = f["rho"] * f["V"] ** 2 * f["S"] * f["CLa"] / (2 * f["m"] * f["g"])
+        from_normal_force = -Zw * f["V"] / (f["m"] * f["g"])
+    given = ~np.isnan(f["CLa"])
+    source = np.where(given, 0, np.where(np.isnan(Zw), -1, 1))
+    return np.where(given, from_lift_slope, from_normal_force), source
 
 
 def _non_finite(sa: StackAnalysis) -> dict:

@@ -60,15 +60,25 @@ def _pole_figure(results, options: dict):
     return fig, drawn
 
 
-def _short_period_point(condition_result):
-    from stabcheck.rules.mil.levels import frequency_and_damping
-    from stabcheck.rules.mil.short_period_frequency import n_alpha
+def _frequency_and_damping(characteristics) -> tuple:
+    """omega_n [rad/s] and zeta [-] of a mode's exact characteristics as the rules take them (None where there is
+    no second-order form): rules.base.frequency_and_damping on the one-row characteristics of its roots."""
+    import numpy as np
 
+    from stabcheck.numbers import optional_float
+    from stabcheck.physics.characteristics import characteristics_stack
+    from stabcheck.rules.base import frequency_and_damping
+
+    omega, zeta = frequency_and_damping(characteristics_stack(np.array([characteristics.eigenvalues], complex)))
+    return optional_float(omega[0]), optional_float(zeta[0])
+
+
+def _short_period_point(condition_result):
     mode = condition_result.analysis.modes.get(SHORT_PERIOD)
-    load = n_alpha(condition_result.analysis.condition)
+    load = condition_result.analysis.n_alpha
     if mode is None or mode.exact is None or not load or load <= 0:
         return None
-    omega, zeta = frequency_and_damping(mode.exact)
+    omega, zeta = _frequency_and_damping(mode.exact)
     return None if omega is None else (zeta, omega**2 / load, condition_result.analysis.condition.name, load)
 
 
@@ -80,8 +90,6 @@ def _grading(result, condition, options: dict) -> tuple:
 
 def _mil_figure(results, kind: str, options: dict):
     from stabcheck.plots import mil_charts
-    from stabcheck.rules.mil.dutch_roll import roll_to_sideslip
-    from stabcheck.rules.mil.levels import frequency_and_damping
 
     items = _items(results, options)
     first_result, first_condition = items[0]
@@ -99,10 +107,10 @@ def _mil_figure(results, kind: str, options: dict):
             mode = c.analysis.modes.get(DUTCH_ROLL)
             if mode is None or mode.exact is None:
                 continue
-            omega, zeta = frequency_and_damping(mode.exact)
+            omega, zeta = _frequency_and_damping(mode.exact)
             if omega is not None:
                 points.append((omega, zeta, c.analysis.condition.name))
-                ratios.append(roll_to_sideslip(c.analysis, mode) or 0.0)
+                ratios.append(c.analysis.phi_over_beta or 0.0)
         top = max([4.0] + [1.2 * p[0] for p in points])
         drawn = mil_charts.draw_dutch_roll_chart(
             ax, category, klass, points, ratios[0] if len(ratios) == 1 else 0.0, rules, omega_range=(0.0, top)

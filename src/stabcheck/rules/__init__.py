@@ -42,11 +42,11 @@ RULES: tuple[Rule, ...] = (
 )
 REGISTRY: dict[str, Rule] = {rule.id: rule for rule in RULES}
 
-__all__ = ["REGISTRY", "RULES", "Check", "Grading", "GradingStack", "Rule", "evaluate_rules", "needs", "run_profile"]
+__all__ = ["REGISTRY", "RULES", "Check", "Grading", "GradingStack", "Rule", "evaluate_rules", "needs"]
 
 
 def evaluate_rules(inputs, config: _config.Config, grading: GradingStack) -> list:
-    """Every rule of ``config`` on N conditions (physics.rule_inputs.RuleInputs), then the safety post-check of SPEC
+    """Every rule of ``config`` on N conditions (rules.inputs.RuleInputs), then the safety post-check of SPEC
     section 1.6 (rules/safety.py): one rules.base.Verdicts per rule, in the configuration's order."""
     verdicts = [
         REGISTRY[rule_id].evaluate_stack(inputs, REGISTRY[rule_id], options, grading)
@@ -58,22 +58,6 @@ def evaluate_rules(inputs, config: _config.Config, grading: GradingStack) -> lis
 def checks_of(verdicts: list, i: int, analysis, config: _config.Config, grading: Grading) -> list[Check]:
     """The Check views of row ``i`` (messages written now); ``analysis`` is the row's ConditionAnalysis."""
     return [v.check(i, analysis, options, grading) for v, options in zip(verdicts, config.rules.values(), strict=True)]
-
-
-def run_profile(analysis, config: _config.Config | None = None, grading: Grading | None = None) -> list[Check]:
-    """Every rule of ``config`` (default: the notes profile's shipped rules) on one analysed condition.
-
-    ``config`` (stabcheck.config) gives the rules to run and their options, limits
-    included; ``grading`` the Class, Category and required Level of the graded rules. The safety
-    post-check of SPEC section 1.6 (rules/safety.py) runs last: no divergent root passes unseen.
-    A stack of one for evaluate_rules.
-    """
-    from stabcheck.physics.rule_inputs import RuleInputs
-
-    config = config or _config.default_config()
-    grading = grading or Grading(required_level=config.required_level)
-    verdicts = evaluate_rules(RuleInputs.from_analyses([analysis]), config, GradingStack.of([grading]))
-    return checks_of(verdicts, 0, analysis, config, grading)
 
 
 def needs(rule_ids) -> set:

@@ -1,10 +1,10 @@
 """The Rule declaration, what every rule returns (Check), and what rules share, on stacks of conditions.
 
 A rule judges N conditions at once: ``evaluate_stack(inputs, rule, options, grading) -> Verdicts``
-reads the arrays of physics.rule_inputs.RuleInputs and returns per-condition arrays (passed, value,
+reads the arrays of rules.inputs.RuleInputs and returns per-condition arrays (passed, value,
 limit, margin, Level, and a ``case`` code saying which message applies); ``message(verdicts, i,
-analysis, options, grading)`` writes the message of one row, only when a report asks for it.
-``Rule.evaluate(analysis, ...)`` is the same on a stack of one, for one analysed condition.
+analysis, options, grading)`` writes the message of one row, only when a report asks for it. A single
+condition is a stack of one.
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from stabcheck.numbers import optional_float
 from stabcheck.records import field, record
 from stabcheck.vocabulary import (
     LABEL,
@@ -56,15 +57,6 @@ class Rule:
     needs: tuple = ()
     details: Callable | None = None
 
-    def evaluate(self, analysis, rule: Rule | None = None, options: dict | None = None, grading=None) -> Check:
-        """The Check of one analysed condition (a stack of one)."""
-        from stabcheck.physics.rule_inputs import RuleInputs
-        from stabcheck.rules.mil.levels import GradingStack
-
-        inputs = RuleInputs.from_analyses([analysis])
-        grades = GradingStack.of([grading])
-        return self.evaluate_stack(inputs, self, options, grades).check(0, analysis, options, grading)
-
 
 @record(frozen=True)
 class Check:
@@ -90,11 +82,6 @@ class Check:
     margin: float | None = None
     margin_unit: str | None = None
     details: tuple = ()
-
-
-def _none(x) -> float | None:
-    x = float(x)
-    return None if np.isnan(x) else x
 
 
 @record
@@ -208,14 +195,14 @@ class Verdicts:
         return Check(
             rule.id,
             passed,
-            _none(self.value[i]),
-            _none(self.limit[i]),
+            optional_float(self.value[i]),
+            optional_float(self.limit[i]),
             self.units[self.unit[i]],
             message,
             rule.mode,
             rule.source,
             level,
-            _none(self.margin[i]),
+            optional_float(self.margin[i]),
             self.units[self.margin_unit[i]],
             details,
         )
@@ -305,8 +292,3 @@ def frequency_and_damping(chars: dict) -> tuple[np.ndarray, np.ndarray]:
         np.where(oscillatory, chars["natural_frequency"], np.where(two, omega, np.nan)),
         np.where(oscillatory, chars["damping_ratio"], np.where(two, zeta, np.nan)),
     )
-
-
-def number(x) -> float | None:
-    """A row's value as a float, None for NaN."""
-    return _none(x)

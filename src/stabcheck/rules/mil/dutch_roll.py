@@ -48,14 +48,6 @@ JUDGED, DIVERGENT, NO_RATIO = 0, 1, 2
 CLASS_III = 3  # index of "III" in vocabulary.CLASSES
 
 
-def roll_to_sideslip(analysis, mode=None) -> float | None:
-    """|phi/beta|_d [rad/rad] of an analysis' Dutch roll, from its mode shape or its eigenvector; None if unknown."""
-    from stabcheck.physics.rule_inputs import _roll_to_sideslip
-
-    value = _roll_to_sideslip(analysis)
-    return None if np.isnan(value) else float(value)
-
-
 def required_damping(options: dict, grading, level: int, omega, coupling):
     """(N,) the governing minimum zeta_d of ``level``: max(zeta_min, (zeta omega)_min / omega_nd), Class III cap.
 

@@ -10,14 +10,12 @@ Envelope).
 
 from __future__ import annotations
 
-import math
-from types import SimpleNamespace
-
 import numpy as np
 
+from stabcheck.numbers import optional_float
 from stabcheck.records import record
 from stabcheck.rules.base import FAIL, PASS, Rule, Verdicts, find_mode
-from stabcheck.vocabulary import CATEGORIES, CLASSES, LEVELS, PHUGOID, ROLL_SPIRAL, THIRD_OSCILLATORY, WORSE_THAN_3
+from stabcheck.vocabulary import CATEGORIES, CLASSES, LEVELS, ROLL_SPIRAL, THIRD_OSCILLATORY, WORSE_THAN_3
 
 NOTED = 100  # case: a passing note (no measured value)
 
@@ -165,18 +163,6 @@ def judged_short_period(inputs, chars: dict) -> tuple[dict, np.ndarray, np.ndarr
 THIRD_PREFIX = "third oscillatory pair (short period joined with the phugoid): "
 
 
-def frequency_and_damping(characteristics) -> tuple[float | None, float | None]:
-    """omega_n [rad/s] and zeta [-] of one mode's physics.characteristics.Characteristics (None where there is
-    no second-order form): rules.base.frequency_and_damping on a stack of one."""
-    from stabcheck.physics.rule_inputs import RuleInputs
-    from stabcheck.rules.base import frequency_and_damping as on_arrays
-    from stabcheck.rules.base import number
-
-    holder = SimpleNamespace(modes={PHUGOID: SimpleNamespace(exact=characteristics, ambiguous=(), indices=())})
-    omega, zeta = on_arrays(RuleInputs.from_analyses([holder]).modes[PHUGOID].chars)
-    return number(omega[0]), number(zeta[0])
-
-
 def fmt(x: float) -> str:
     """A limit as the specification prints it: 0.30, 0.085, 1.40, 10."""
     x = float(x)
@@ -187,4 +173,4 @@ def fmt(x: float) -> str:
 
 def limits(row) -> list:
     """One condition's (3,) table row as [Level 1, 2, 3] floats, None where no limit."""
-    return [None if math.isnan(x) else float(x) for x in row]
+    return [optional_float(x) for x in row]

@@ -36,8 +36,7 @@ n/alpha - minimum [g/rad] instead; a divergent short period: -max Re(lambda)
 
 import numpy as np
 
-from stabcheck.physics import axes
-from stabcheck.physics.rule_inputs import N_ALPHA_SOURCES, _n_alpha
+from stabcheck.physics.stack import N_ALPHA_SOURCES
 from stabcheck.rules.base import FAIL, Rule, find_mode, frequency_and_damping
 from stabcheck.rules.mil.levels import (
     THIRD_PREFIX,
@@ -56,15 +55,6 @@ from stabcheck.vocabulary import SHORT_PERIOD
 
 JUDGED, NO_FREQUENCY, DIVERGENT, NO_LIFT_SLOPE, NOT_POSITIVE = 0, 1, 2, 3, 4
 SOURCE_TEXT = {"CLa": "n/α from CLa", "Zw": "n/α = −Zw V/(m g) from the stability-axis Zw (no CLa given)"}
-
-
-def n_alpha(condition) -> float | None:
-    """n/alpha [g/rad] as the rule takes it: from CL_alpha, else from the stability-axis Zw; None without either."""
-    stability = {}
-    if condition.CLa is None and condition.longitudinal is not None:
-        stability = axes.longitudinal_to_stability(condition.longitudinal, condition.alpha0)
-    value, source = _n_alpha(condition, stability)
-    return None if source < 0 else value
 
 
 def _bounds(options, grading):

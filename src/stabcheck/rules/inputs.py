@@ -1,0 +1,103 @@
+"""What the rules read: a StackAnalysis as the arrays every rule and the safety post-check judge.
+
+``RuleInputs.from_stack`` reads a physics.stack.StackAnalysis (arrays only); a single condition is a stack
+of one. The quantities are physics': n/alpha is physics.stack.normal_load_factor's (from CL_alpha when
+given, else from the stability-axis Zw; SPEC section 8, MIL-F-8785C section 6.2.5), |phi/beta|_d the
+Dutch roll's eigenvector ratio (physics.shapes.phi_over_beta).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from stabcheck.physics import rows as by_columns
+from stabcheck.physics.characteristics import characteristics_stack
+from stabcheck.physics.mode_codes import BASE, MODE_CODE, MODE_NAMES
+from stabcheck.records import record
+from stabcheck.vocabulary import ALL_MODE_NAMES, MOTION_OF, MOTIONS
+
+if TYPE_CHECKING:
+    from stabcheck.physics.stack import StackAnalysis
+
+
+def _nan(n: int) -> np.ndarray:
+    return np.full(n, np.nan)
+
+
+@record
+class ModeArrays:
+    """One mode in N conditions, as the rules read it: ``present`` (the mode is in the analysis' modes:
+    its motion was analysed, or the coupled mode was found), ``found`` (exact characteristics known),
+    ``ambiguous``, and the characteristics_stack arrays ``chars``."""
+
+    present: np.ndarray
+    found: np.ndarray
+    ambiguous: np.ndarray
+    chars: dict
+
+
+@record
+class RuleInputs:
+    """The arrays every rule and the safety post-check read, for N conditions.
+
+    ``modes``: mode name -> ModeArrays (all seven names); ``motion``: motion -> (N,) analysed;
+    ``roots`` motion -> (N, 4) [1/s] and ``owner`` motion -> (N, 4) mode name index into
+    vocabulary.ALL_MODE_NAMES (-1 unidentified); ``unidentified`` motion -> (N,) some root unnamed;
+    ``lp`` [-], ``Nv`` (stability axes) and ``n_alpha`` [g/rad] (N,), NaN where unknown, with
+    ``n_alpha_source`` (N,) its physics.stack.N_ALPHA_SOURCES code (-1: none);
+    ``phi_over_beta`` (N,) |phi/beta|_d of the Dutch roll, NaN where unknown; ``view(i)`` the
+    per-condition analysis the messages read (notes of modes not identified).
+    """
+
+    n: int
+    modes: dict
+    motion: dict
+    roots: dict
+    owner: dict
+    unidentified: dict
+    lp: np.ndarray
+    Nv: np.ndarray
+    n_alpha: np.ndarray
+    phi_over_beta: np.ndarray
+    view: object
+    n_alpha_source: np.ndarray
+
+    @classmethod
+    def from_stack(cls, sa: StackAnalysis) -> RuleInputs:
+        n = sa.n
+        modes: dict = {}
+        motion: dict = {}
+        roots: dict = {}
+        owner: dict = {}
+        unidentified: dict = {}
+        empty = characteristics_stack(np.full((n, 1), np.nan + 0j), np.zeros((n, 1), bool))
+        to_name = np.array([ALL_MODE_NAMES.index(name) for name in MODE_NAMES])
+        for name in ALL_MODE_NAMES:
+            m = sa.motions.get(MOTION_OF[name])
+            if m is None:
+                modes[name] = ModeArrays(np.zeros(n, bool), np.zeros(n, bool), np.zeros(n, bool), empty)
+                continue
+            code = MODE_CODE[name]
+            chars = m.exact[code]
+            found = chars["count"] > 0
+            base = code in BASE[m.motion]
+            modes[name] = ModeArrays(
+                m.present & (True if base else found), found, m.assignment.ambiguous[:, code], chars
+            )
+        for name in MOTIONS:
+            m = sa.motions.get(name)
+            motion[name] = np.zeros(n, bool) if m is None else m.present
+            roots[name] = np.full((n, 4), np.nan + 0j) if m is None else m.roots
+            root_modes = np.full((n, 4), -1) if m is None else m.assignment.mode
+            owner[name] = np.where(root_modes >= 0, to_name[np.clip(root_modes, 0, None)], -1)
+            unidentified[name] = (
+                np.zeros(n, bool) if m is None else (m.present & by_columns.any4(np.asarray(root_modes < 0)))
+            )
+        lat = sa.motions.get(MOTIONS[1])
+        nan = _nan(n)
+        lp = sa.nondimensional.get("lp", nan)
+        Nv = sa.stability.get("Nv", nan)
+        phi = nan if lat is None else lat.phi_over_beta
+        return cls(n, modes, motion, roots, owner, unidentified, lp, Nv, sa.n_alpha, phi, sa.view, sa.n_alpha_source)

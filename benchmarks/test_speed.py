@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
+from stabcheck.engine import check_conditions
 from stabcheck.io.aircraft_file import load_file
 from stabcheck.physics import equations
-from stabcheck.engine import check_conditions
 
 CASE = Path(__file__).parent.parent / "tests" / "data" / "reference" / "etkin-747-cruise.yaml"
 

@@ -124,13 +124,19 @@ def test_generated_python_compiles_and_passes_the_exact_matrices(path, monkeypat
         assert namespace["systems"][(name, motion)] is not None
 
 
-def test_generated_python_with_python_control_gives_the_roots():
+@pytest.mark.parametrize("path", AIRCRAFT, ids=lambda p: p.stem)
+def test_generated_python_with_python_control_gives_the_roots(path):
+    """Every shipped file, four of which name a condition with a "." (python-control 0.10 refuses one in a
+    system's name): the source runs, the keys are the names as written, the poles are the exact roots."""
     control = pytest.importorskip("control", reason="python-control is not installed (it is not a dependency)")
-    aircraft = load_file(ROOT / "aircraft" / "navion.yaml")
+    aircraft = load_file(path)
     namespace: dict = {}
     exec(compile(statespace.python_source(aircraft), "navion_ss.py", "exec"), namespace)
-    condition = aircraft.conditions[0]
-    result = analyse(condition)
-    for motion in statespace.MOTIONS:
-        system = namespace["systems"][(condition.name, motion)]
-        _same_roots(control.poles(system), getattr(result, motion).roots)
+    expected = {(c.name, m) for c in aircraft.conditions for m in statespace.state_matrices(c, aircraft.units)}
+    assert set(namespace["systems"]) == expected
+    for condition in aircraft.conditions:
+        result = analyse(condition)
+        for motion in statespace.state_matrices(condition, aircraft.units):
+            system = namespace["systems"][(condition.name, motion)]
+            assert system.name == f"{condition.name} {motion}".replace(".", "_")
+            _same_roots(control.poles(system), getattr(result, motion).roots)

@@ -98,6 +98,9 @@ def python_source(aircraft) -> str:
     output. The numbers are written with repr, so they are the exported floats exactly.
     The generated module imports numpy and control (python-control 0.9 or later, for
     the ``states``/``outputs``/``name`` keywords); stabcheck does not depend on it.
+    The key is the condition's name as written; the system's ``name`` is that name and the
+    motion with each "." made "_", since python-control 0.10 refuses a "." in a system name
+    (it writes sys.signal), and condition names such as "M0.8" or "220.1 ft/s" hold one.
     """
     lines = [
         f'"""State-space models of {aircraft.name}, written by stabcheck.',
@@ -113,7 +116,7 @@ def python_source(aircraft) -> str:
         "systems = {}",
     ]
     for _n, condition, motion, A, names, _units in _systems(aircraft):
-        name = f"{condition.name} {motion}"
+        name = f"{condition.name} {motion}".replace(".", "_")
         lines += [
             f"systems[({condition.name!r}, {motion!r})] = control.ss(",
             f"    {_matrix_source(A)},",

@@ -1,4 +1,4 @@
-"""SPEC 1.6 completeness and safety on thousands of perturbed published aircraft.
+"""SPEC 1.6 completeness and safety on thousands of perturbed published aircraft (a few hundred by default).
 
 Every aircraft file of aircraft/ and tests/data/ (expected files skipped) is perturbed: each
 derivative of each condition's block (derivatives, concise or coefficients, whichever the file
@@ -20,6 +20,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+import pytest
 import yaml
 
 from stabcheck.config import default_config
@@ -33,7 +34,8 @@ from tests.conftest import nonempty
 
 ROOT = Path(__file__).parent.parent
 BLOCKS = ("derivatives", "concise", "coefficients")
-DRAWS_PER_CONDITION = 170
+# Draws per condition: a few in the default run, the wide sweep (about 4 000 conditions) in the slow tier.
+DRAWS = [10, pytest.param(170, marks=pytest.mark.slow)]
 STABILITY = {
     "longitudinal": ("phugoid-stable", "short-period-stable"),
     "lateral": ("dutch-roll-not-divergent", "roll-subsidence-stable", "spiral-time-to-double"),
@@ -55,7 +57,7 @@ def published_files() -> list[Path]:
     )
 
 
-def perturbed_conditions(rng):
+def perturbed_conditions(rng, draws: int):
     """(file name, condition) for every draw; files that do not load as given are skipped."""
     for path in published_files():
         try:
@@ -72,7 +74,7 @@ def perturbed_conditions(rng):
             for key in ("sweep", "uncertainty"):
                 condition.pop(key, None)
             base = {k: _number(v) for k, v in condition[block].items()}
-            for _ in range(DRAWS_PER_CONDITION):
+            for _ in range(draws):
                 values = {}
                 for key, value in base.items():
                     if value is None or key == "primed":
@@ -108,13 +110,14 @@ def unsafe(analysis, checks) -> list:
     return out
 
 
-def test_perturbed_published_aircraft_are_named_and_safe(capsys):
+@pytest.mark.parametrize("draws", DRAWS)
+def test_perturbed_published_aircraft_are_named_and_safe(capsys, draws):
     rng = np.random.Generator(np.random.PCG64(11))
     kinds = collections.Counter()
     total = normal = 0
     failures, unsafe_cases = [], []
     grading = Grading("II-L", "B")
-    for name, condition in perturbed_conditions(rng):
+    for name, condition in perturbed_conditions(rng, draws):
         with np.errstate(all="ignore"):
             analysis = analyse(condition)
         total += 1
@@ -137,7 +140,7 @@ def test_perturbed_published_aircraft_are_named_and_safe(capsys):
         print(f"\nperturbed conditions: {total}; normal all-stable motions: {normal}")
         for (mode_name, word), count in sorted(kinds.items()):
             print(f"  {mode_name:18s} {word:28s} {count}")
-    assert total > 2000
-    assert normal > 1000
+    assert total > 2000 * draws / 170  # most draws load (over 2000 conditions in the wide sweep)
+    assert normal > 1000 * draws / 170
     assert failures == [], failures[:5]
     assert unsafe_cases == [], unsafe_cases[:5]

@@ -132,11 +132,12 @@ CONFIGS = {"notes": (default_config("notes"), None), "mil": (default_config("mil
 
 
 @pytest.mark.parametrize("profile", sorted(CONFIGS))
-def test_one_by_one_equals_one_stack_across_chunks(profile):
-    conditions = _perturbed_conditions(1500, seed=12)
+@pytest.mark.parametrize("count, chunk", [(300, 19), pytest.param(1500, 97, marks=pytest.mark.slow)])
+def test_one_by_one_equals_one_stack_across_chunks(profile, count, chunk):
+    conditions = _perturbed_conditions(count, seed=12)
     config, grading = CONFIGS[profile]
     alone = [engine.check_conditions([c], config, grading)[0] for c in conditions]
-    stacked = engine.check_conditions(conditions, config, grading, chunk=97)  # 16 chunk boundaries crossed
+    stacked = engine.check_conditions(conditions, config, grading, chunk=chunk)  # 15 or 16 chunk boundaries crossed
     assert len(stacked) == len(alone)
     for a, b in zip(alone, stacked, strict=True):
         assert a.failure == b.failure
@@ -146,8 +147,9 @@ def test_one_by_one_equals_one_stack_across_chunks(profile):
     assert {"normal", "split", "overdamped"} <= words  # the perturbations do reach other patterns
 
 
-def test_chunking_and_jobs_do_not_change_any_result():
-    conditions = _perturbed_conditions(400, seed=3)
+@pytest.mark.parametrize("count", [130, pytest.param(400, marks=pytest.mark.slow)])
+def test_chunking_and_jobs_do_not_change_any_result(count):
+    conditions = _perturbed_conditions(count, seed=3)
     config, grading = CONFIGS["mil"]
     reference = [condition_dict(r) for r in engine.check_conditions(conditions, config, grading)]
     for chunk, jobs in ((1, 1), (33, 1), (64, 2), (1000, 0)):

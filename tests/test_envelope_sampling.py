@@ -125,10 +125,12 @@ def spiral_root(clb: float) -> float:
     return float(real[np.argmin(np.abs(real))])
 
 
-def test_probability_of_a_rule_with_a_known_answer():
+@pytest.mark.parametrize("samples, tolerance", [(1000, 0.05), pytest.param(10_000, 0.02, marks=pytest.mark.slow)])
+def test_probability_of_a_rule_with_a_known_answer(samples, tolerance):
     """Clb uniform on [-0.03, 0]: the spiral doubles in under 20 s (lambda > ln2/20) above a Clb found here by
-    bisection on the exact roots; P(pass) is the fraction of the range below it. 10 000 samples through the
-    existing per-condition engine; the true fraction must lie in the Wilson interval and within 0.02."""
+    bisection on the exact roots; P(pass) is the fraction of the range below it. 10 000 samples (1 000 in the
+    default run) through the existing per-condition engine; the true fraction must lie in the Wilson interval
+    and within 0.02 (0.05 for 1 000 samples: the standard error is at most 0.016, so 3 sigma)."""
     limit = math.log(2) / 20
     lo, hi = -0.03, 0.0
     assert spiral_root(lo) < limit < spiral_root(hi)
@@ -137,7 +139,7 @@ def test_probability_of_a_rule_with_a_known_answer():
         mid = (a + b) / 2
         a, b = (mid, b) if spiral_root(mid) < limit else (a, mid)
     true_fraction = (a - lo) / (hi - lo)
-    spec = UncertaintySpec(10_000, 5, (Parameter("coefficients.Clb", "uniform", low=lo, high=hi),))
+    spec = UncertaintySpec(samples, 5, (Parameter("coefficients.Clb", "uniform", low=lo, high=hi),))
     samples, _ = draw(spec, {})
     nominal = load_text(NAVION_LATERAL).conditions[0]
     coefficients = {"CYb": -0.564, "Cnb": 0.0701, "Clp": -0.410, "Cnp": -0.0575, "Clr": 0.107, "Cnr": -0.125}
@@ -148,5 +150,5 @@ def test_probability_of_a_rule_with_a_known_answer():
         passes += next(c for c in checks if c.rule == "spiral-time-to-double").passed is True
     p, low, high = wilson_interval(passes, spec.samples)
     assert low <= true_fraction <= high
-    assert abs(p - true_fraction) < 0.02
+    assert abs(p - true_fraction) < tolerance
     assert 0.5 < true_fraction < 0.7  # the boundary is inside the range, near Clb = -0.012

@@ -109,6 +109,9 @@ def python_source(aircraft) -> str:
     comment, so no name can run code; the systems' ``name=`` is ``system_name``.
     The generated module imports numpy and control (python-control 0.9 or later, for
     the ``states``/``outputs``/``name`` keywords); stabcheck does not depend on it.
+    The key is the condition's name as written; the system's ``name`` is that name and the
+    motion with each "." made "_", since python-control 0.10 refuses a "." in a system name
+    (it writes sys.signal), and condition names such as "M0.8" or "220.1 ft/s" hold one.
     """
     lines = [
         '"""State-space models of the aircraft named in AIRCRAFT, written by stabcheck.',

@@ -118,11 +118,27 @@ VALUES = st.recursive(
 )
 
 
+def without_negative_zero(value):
+    """``value`` with every -0.0 (as a value or a key) made 0.0: the report never shows a negative zero."""
+    if isinstance(value, float):
+        return value + 0.0
+    if isinstance(value, dict):
+        return {without_negative_zero(k): without_negative_zero(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [without_negative_zero(v) for v in value]
+    return value
+
+
 @settings(max_examples=400, deadline=None)
 @given(VALUES)
 def test_json_text_is_json_dumps_indented_text(value):
-    expected = json.dumps(json_safe(value), indent=2, ensure_ascii=False, allow_nan=False)
+    """json.dumps's text, except that a negative zero is written 0.0."""
+    expected = json.dumps(json_safe(without_negative_zero(value)), indent=2, ensure_ascii=False, allow_nan=False)
     assert dumps(value) == expected
+
+
+def test_json_text_never_writes_a_negative_zero():
+    assert dumps({-0.0: [-0.0, 0.0, -1e-300]}) == '{\n  "0.0": [\n    0.0,\n    0.0,\n    -1e-300\n  ]\n}'
 
 
 @pytest.mark.parametrize("value", ["lone \ud800 surrogate", {"k\udfff": ['\x00\n"\\ é \u2028']}, [[[]], {}]])

@@ -252,3 +252,51 @@ def test_the_run_limit_counts_every_file_before_any_work(run_cli, tmp_path):
     files = json.loads(result.stdout)["files"]
     assert [f["error"] is not None for f in files] == [True, True, False]
     assert "at most 1e+08" in files[0]["error"]["message"] and files[2]["passed"] is True
+
+
+def clb_at_twenty_seconds() -> float:
+    """The Clb where the Navion's spiral doubles in 20 s (Cnb 0.0701): bisection on spiral_roots (built in the
+    tests from SPEC 1.1); between it and 0 the spiral doubles faster and spiral-time-to-double fails."""
+    low, high = -0.074, 0.0  # passes at -0.074 (t2 > 20 s or stable), fails at 0 (15.5 s)
+    for _ in range(60):
+        middle = (low + high) / 2
+        t2 = LN2 / spiral_roots(np.array([0.0701]), np.array([middle]))[0]
+        low, high = (middle, high) if not 0 < t2 < 20 else (low, middle)
+    return (low + high) / 2
+
+
+def test_the_worst_case_covers_every_sample_even_beyond_three_sigma(run_cli, tmp_path):
+    """Clb normal with sigma such that the spiral fails only 3.3 sigma above the nominal: a few of 20 000 samples
+    fail there (beyond the 3-sigma box), P(pass) stays above 0.95. The worst case covers them (issue 23.5): its
+    box reaches the sampled extremes, sampled_margin is the least margin of every sample (computed here from
+    the 4x4 roots of each sample), failed is true and the exit code 1; the table's worst-case row of the spiral
+    shows its time to double."""
+    from stabcheck.envelope.sampling import draw
+    from stabcheck.envelope.spec import Parameter, UncertaintySpec
+
+    threshold = clb_at_twenty_seconds()
+    sigma = (threshold + 0.074) / 3.3
+    samples = 20_000
+    text = NAVION + f"    uncertainty:\n      samples: {samples}\n      seed: 3\n"
+    text += f"      coefficients.Clb: {{sigma: {sigma!r}, distribution: normal}}\n"
+    path = write(tmp_path, "clb-normal.yaml", text)
+    spec = UncertaintySpec(samples, 3, (Parameter("coefficients.Clb", "normal", sigma=sigma),))
+    clb = draw(spec, {"coefficients.Clb": -0.074})[0]["coefficients.Clb"]
+    margins = LN2 / 20 - spiral_roots(np.full(samples, 0.0701), clb)
+    failing = int(np.sum(margins < 0))
+    assert 0 < failing < 0.05 * samples and clb.max() > -0.074 + 3 * sigma  # samples beyond the 3-sigma box fail
+    code, doc = report(run_cli, "--worst-case", path)
+    assert code == 1
+    point = doc["files"][0]["conditions"][0]["points"][0]
+    assert point["probability"]["spiral-time-to-double"]["n"] == samples
+    assert point["probability"]["spiral-time-to-double"]["p"] == pytest.approx(1 - failing / samples)
+    worst = point["worst"]["spiral-time-to-double"]
+    assert worst["sampled_margin"] == pytest.approx(margins.min(), abs=1e-9)
+    assert worst["failed"] is True and worst["margin"] <= worst["sampled_margin"] + 1e-12
+    assert worst["values"]["coefficients.Clb"] >= clb.max() - 1e-9 * abs(clb.max())  # the least |Clb| drawn
+    assert point["failed_rules"] == ["spiral-time-to-double"]
+    table = run_cli("--worst-case", path)
+    assert table.exit_code == 1
+    (row,) = [line for line in table.stdout.splitlines() if "spiral-time-to-double" in line and "by " in line]
+    t2 = LN2 / spiral_roots(np.array([0.0701]), np.array([worst["values"]["coefficients.Clb"]]))[0]
+    assert f"time to double {t2:.3g} s < 20 s" in row, row

@@ -98,6 +98,17 @@ def test_wilson_interval_reproduces_newcombes_worked_examples():
     assert np.isnan(wilson_interval(0, 0)[1])
 
 
+@pytest.mark.parametrize("n", [1, 2, 3, 7, 20, 49, 100, 263, 1000, 10_000, 123_457, 10**8])
+def test_wilson_bounds_are_exactly_0_and_1_at_the_ends(n):
+    """At p = 1 the Wilson upper bound is (p + z^2/2n + z^2/2n) / (1 + z^2/n) = 1 exactly, at p = 0 the lower
+    bound 0 exactly (issue 23.7): never one ulp inside, whatever n; the other bound stays inside (0, 1)."""
+    p, low, high = wilson_interval(np.array([n, 0]), np.array([n, n]))
+    assert p.tolist() == [1.0, 0.0]
+    assert high[0] == 1.0 and low[1] == 0.0
+    assert 0.0 < low[0] < 1.0 and 0.0 < high[1] < 1.0
+    assert str(low[1]) == "0.0"  # not -0.0
+
+
 NAVION_LATERAL = """stabcheck: 1
 aircraft: Navion, lateral
 units: imperial

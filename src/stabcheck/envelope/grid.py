@@ -41,8 +41,10 @@ def grid_chunk(spec: SweepSpec, start: int, count: int) -> np.ndarray:
 
 
 def point_name(condition_name: str, names, row) -> str:
-    """'cruise V=120 altitude=1500 mass.W=2400': the condition's name and the point's values (``:g``)."""
-    return " ".join([condition_name, *(f"{name}={float(value):g}" for name, value in zip(names, row, strict=True))])
+    """'cruise V=120 altitude=1500 mass.W=2400': the condition's name and the point's values (``:g``; + 0.0, so
+    a negative zero is named 0)."""
+    values = (float(value) + 0.0 for value in row)
+    return " ".join([condition_name, *(f"{name}={value:g}" for name, value in zip(names, values, strict=True))])
 
 
 def apply_point(condition: dict, names, row, base_name: str | None = None) -> dict:

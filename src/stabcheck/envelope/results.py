@@ -52,8 +52,9 @@ class Worst:
     """The least margin of one rule over the uncertainty box at one grid point.
 
     ``margin`` in ``margin_unit`` (None when the worst case is a failure without a margin, such as a mode
-    that could not be identified); ``values`` the uncertain parameters there; ``found_by`` "sampling" or
-    "search"; ``sampled_margin`` the least margin among the Monte Carlo samples.
+    that could not be identified); ``values`` the uncertain parameters there; ``failed``: sampling or the
+    search found a failure; ``found_by`` "sampling" or "search"; ``sampled_margin`` the least margin over
+    every Monte Carlo sample; ``message`` the rule's message at ``values`` (the spiral's time to double).
     """
 
     margin: float | None
@@ -63,6 +64,7 @@ class Worst:
     found_by: str
     sampled_margin: float | None = None
     evaluations: int = 0
+    message: str | None = None
 
     @property
     def missed_by_sampling(self) -> bool:

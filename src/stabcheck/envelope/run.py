@@ -224,9 +224,14 @@ def _uncertain(filename, condition, row, point: PointResult, config, grading, op
     passes, evaluated = np.zeros(len(rules), np.int64), np.zeros(len(rules), np.int64)
     all_pass = redrawn = 0
     keep_m, keep_x = np.empty((0, len(rules))), np.empty((0, len(spec.names)))
+    least, greatest = np.full(len(spec.names), np.inf), np.full(len(spec.names), -np.inf)  # the values drawn
     for start in range(0, spec.samples, CHUNK):
         drawn, redraws = draw_chunk(spec, nominal, spec.seed, start, min(CHUNK, spec.samples - start))
         x = np.column_stack([drawn[n] for n in spec.names])
+        least, greatest = (
+            np.minimum(least, x.min(axis=0, initial=np.inf)),
+            np.maximum(greatest, x.max(axis=0, initial=-np.inf)),
+        )
         rows = np.column_stack([np.broadcast_to(row, (len(x), len(row))), x])
         redrawn += redraws
         arrays = _stack_arrays(condition, names, rows, filename, config, grading, rules, options.progress)
@@ -260,8 +265,22 @@ def _uncertain(filename, condition, row, point: PointResult, config, grading, op
     probability[ALL_RULES] = Probability(int(all_pass), spec.samples)
     worst = {}
     if options.worst_case:
+        drawn_range = {n: (lo, hi) for n, lo, hi in zip(spec.names, least, greatest, strict=True) if lo <= hi}
         worst = _search(
-            filename, condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config, grading, options
+            filename,
+            condition,
+            names,
+            row,
+            spec,
+            nominal,
+            rules,
+            point,
+            keep_m,
+            keep_x,
+            drawn_range,
+            config,
+            grading,
+            options,
         )
     return PointResult(
         point.name,
@@ -278,11 +297,13 @@ def _uncertain(filename, condition, row, point: PointResult, config, grading, op
 
 
 def _search(
-    filename, condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config, grading, options
+    filename, condition, names, row, spec, nominal, rules, point, keep_m, keep_x, drawn_range, config, grading, options
 ) -> dict:
     """Per rule with a margin, the least margin over the uncertainty box (differential evolution seeded with the
-    worst samples), every evaluation through _check_batch, shared between rules by a cache."""
-    bounds = search_bounds(spec, nominal)
+    worst samples), every evaluation through _check_batch, shared between rules by a cache. The box covers every
+    sample (``drawn_range``: the least and greatest value drawn per parameter); the least sampled margin is that
+    of every sample (``keep_m`` keeps each rule's least); each worst case carries its check's message there."""
+    bounds = search_bounds(spec, nominal, drawn_range)
     cache: dict = {}
 
     def margins(x: np.ndarray) -> np.ndarray:
@@ -310,6 +331,7 @@ def _search(
             values = margins(x)[:, j]
             return np.where(np.isfinite(values), values, PENALTY)
 
+        least = float(np.min(keep_m[:, j])) if len(keep_m) else math.inf
         found = worst_case(
             rule_margin,
             bounds,
@@ -317,6 +339,7 @@ def _search(
             seed=spec.seed,
             maxiter=SEARCH_ITERATIONS,
             popsize=SEARCH_POPULATION,
+            sampled_margin=least if math.isfinite(least) else None,
         )
         margin = None if found.margin <= -PENALTY / 2 else found.margin
         sampled = found.sampled_margin
@@ -324,9 +347,27 @@ def _search(
             margin,
             check.margin_unit,
             {n: float(v) for n, v in zip(spec.names, found.x, strict=True)},
-            found.margin < 0,
+            found.failed,
             found.found_by,
             None if sampled is None or sampled <= -PENALTY / 2 else sampled,
             found.evaluations,
+        )
+    return _with_messages(out, filename, condition, names, row, config, grading)
+
+
+def _with_messages(worst: dict, filename, condition, names, row, config, grading) -> dict:
+    """Each worst case with its rule's message at its parameters (e.g. the spiral's "time to double 19.7 s <
+    20 s"), from one evaluation of those conditions (engine.check_conditions, as every point)."""
+    if not worst:
+        return worst
+    x = np.array([list(w.values.values()) for w in worst.values()], float)
+    rows = np.column_stack([np.broadcast_to(row, (len(x), len(row))), x])
+    results = _evaluate(condition, names, rows, filename, config, grading, None)
+    out = {}
+    for (rule, w), result in zip(worst.items(), results, strict=True):
+        check = None if isinstance(result, str) else next((c for c in result.checks if c.rule == rule), None)
+        message = result if isinstance(result, str) else None if check is None else check.message
+        out[rule] = Worst(
+            w.margin, w.margin_unit, w.values, w.failed, w.found_by, w.sampled_margin, w.evaluations, message
         )
     return out

@@ -93,7 +93,8 @@ def wilson_interval(passes, n, z: float = 1.959964) -> tuple[np.ndarray, np.ndar
     -----
     p = x/n;  centre = (p + z^2/(2n)) / (1 + z^2/n);
     half = z / (1 + z^2/n) * sqrt(p (1 - p)/n + z^2/(4 n^2)).
-    z = 1.959964 gives the 95 % interval. n = 0 gives NaN (no evidence).
+    z = 1.959964 gives the 95 % interval. n = 0 gives NaN (no evidence). The lower bound is exactly 0
+    when x = 0 and the upper exactly 1 when x = n (the formula's value, which rounding misses by an ulp).
 
     References
     ----------
@@ -110,4 +111,7 @@ def wilson_interval(passes, n, z: float = 1.959964) -> tuple[np.ndarray, np.ndar
         denominator = 1 + z2 / n
         centre = (p + z2 / (2 * n)) / denominator
         half = z / denominator * np.sqrt(np.maximum(p * (1 - p) / n + z2 / (4 * n * n), 0.0))
-    return p, np.clip(centre - half, 0.0, 1.0), np.clip(centre + half, 0.0, 1.0)
+    # The bounds are exactly 0 at p = 0 and exactly 1 at p = 1 (centre -+ half is that to rounding only).
+    low = np.where((x == 0) & (n > 0), 0.0, np.clip(centre - half, 0.0, 1.0))
+    high = np.where((x == n) & (n > 0), 1.0, np.clip(centre + half, 0.0, 1.0))
+    return p, low + 0.0, high + 0.0

@@ -31,7 +31,8 @@ class NonFiniteMarginError(ArithmeticError):
 @record(frozen=True)
 class WorstCase:
     """The least ``margin`` found, at parameters ``x`` (k,), by ``found_by`` ("sampling" or "search");
-    ``sampled_margin`` is the least margin among the initial samples (None without them)."""
+    ``sampled_margin`` is the least margin of the Monte Carlo samples (every sample when the caller gave it,
+    else the initial samples; None without them). ``failed``: sampling or the search found a failure."""
 
     margin: float
     x: np.ndarray
@@ -41,13 +42,16 @@ class WorstCase:
 
     @property
     def failed(self) -> bool:
-        return self.margin < 0
+        return self.margin < 0 or (self.sampled_margin is not None and self.sampled_margin < 0)
 
 
-def search_bounds(spec: UncertaintySpec, nominal: dict) -> list[tuple[float, float]]:
+def search_bounds(spec: UncertaintySpec, nominal: dict, sampled: dict | None = None) -> list[tuple[float, float]]:
     """The box searched: a uniform parameter's range; a normal one's mean +- 3 sigma, clipped where the
-    sign would change (at 0, or at POSITIVE_FLOOR x nominal for a quantity that must stay positive)."""
+    sign would change (at 0, or at POSITIVE_FLOOR x nominal for a quantity that must stay positive), or the
+    extremes sampled, whichever is wider: ``sampled`` {path: (least, greatest) value drawn} (a normal draw
+    beyond 3 sigma is in the box, so the worst case covers every sample)."""
     bounds = []
+    sampled = sampled or {}
     for parameter in spec.parameters:
         kind, a, b = distribution_of(parameter, nominal.get(parameter.path))
         if kind == "uniform":
@@ -59,7 +63,8 @@ def search_bounds(spec: UncertaintySpec, nominal: dict) -> list[tuple[float, flo
             lo = max(lo, floor)
         elif a < 0:
             hi = min(hi, 0.0)
-        bounds.append((lo, hi))
+        least, greatest = sampled.get(parameter.path, (lo, hi))
+        bounds.append((min(lo, float(least)), max(hi, float(greatest))))
     return bounds
 
 
@@ -70,6 +75,7 @@ def worst_case(
     seed: int = 0,
     maxiter: int = 100,
     popsize: int = 15,
+    sampled_margin: float | None = None,
 ) -> WorstCase:
     """Minimise ``margin`` over ``bounds`` [(lo, hi)] * k.
 
@@ -82,8 +88,10 @@ def worst_case(
         the box); the population is filled up to ``popsize * k`` (at least 5) by Latin hypercube.
     seed : fixed seed of the search and the fill.
     maxiter : differential-evolution generations.
+    sampled_margin : the least margin of every Monte Carlo sample, when the caller kept it (``init`` holds
+        only the worst few); the least of it and ``init``'s margins is the result's ``sampled_margin``.
 
-    ``found_by`` is "search" when the search found a margin below the least margin of ``init``
+    ``found_by`` is "search" when the search found a margin below the least sampled margin
     (by more than 1e-9 relative), else "sampling".
     """
     from scipy.optimize import differential_evolution  # lazy: scipy is slow to import
@@ -103,7 +111,10 @@ def worst_case(
 
     size = max(5, popsize * k)
     seeded = np.empty((0, k)) if init is None else np.clip(np.atleast_2d(np.asarray(init, float)), lo, hi)[:size]
-    sampled = float(np.min(stacked(seeded.T))) if len(seeded) else None
+    seed_margins = stacked(seeded.T) if len(seeded) else None
+    sampled = None if seed_margins is None else float(np.min(seed_margins))
+    if sampled_margin is not None:
+        sampled = float(sampled_margin) if sampled is None else min(sampled, float(sampled_margin))
     fill = (
         qmc.scale(qmc.LatinHypercube(d=k, rng=np.random.default_rng(seed)).random(size - len(seeded)), lo, hi)
         if size > len(seeded)
@@ -123,7 +134,7 @@ def worst_case(
         **keywords,
     )
     best, x = float(result.fun), np.asarray(result.x, float)
-    if sampled is not None and sampled <= best:  # the search never does worse than its seeds
-        best, x = sampled, seeded[int(np.argmin(stacked(seeded.T)))]
+    if seed_margins is not None and float(np.min(seed_margins)) <= best:  # never worse than its seeds
+        best, x = float(np.min(seed_margins)), seeded[int(np.argmin(seed_margins))]
     improved = sampled is None or best < sampled - 1e-9 * (1 + abs(sampled))
     return WorstCase(best, x, "search" if improved else "sampling", count[0], sampled)

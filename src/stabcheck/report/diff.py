@@ -15,6 +15,7 @@ import json
 from stabcheck.records import record
 from stabcheck.report.github import command
 from stabcheck.report.json_report import characteristics_dict, number
+from stabcheck.report.numbers import shown
 from stabcheck.text_safety import json_safe, printable
 from stabcheck.vocabulary import ALL_MODE_NAMES, LABEL
 
@@ -170,7 +171,7 @@ def compare(old, new, profile: str = "notes") -> Diff:
 def _fmt(x, sign: bool = False) -> str:
     if x is None:
         return "—"
-    return f"{x:+.4g}" if sign else f"{x:.4g}"
+    return shown(x, "+.4g") if sign else shown(x, ".4g")
 
 
 def _verdict(passed, level) -> str:

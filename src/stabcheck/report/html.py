@@ -16,6 +16,7 @@ import math
 import re
 
 from stabcheck.envelope.results import ALL_RULES
+from stabcheck.report.numbers import shown
 from stabcheck.vocabulary import ASCII_LABEL
 
 MODE_LABELS = ASCII_LABEL
@@ -52,7 +53,7 @@ def _e(value) -> str:
 
 
 def _number(x, digits: int = 3) -> str:
-    return "—" if x is None else f"{x:.{digits}g}"
+    return "—" if x is None else shown(x, f".{digits}g")
 
 
 def _verdict(passed) -> str:
@@ -67,7 +68,7 @@ def _root(pairs) -> str:
     re_, im = pairs[0]
     if re_ is None or im is None:
         return "—"
-    return f"{re_:.4g} ± {abs(im):.4g}j" if abs(im) > 0 else f"{re_:.4g}"
+    return f"{shown(re_, '.4g')} ± {shown(abs(im), '.4g')}j" if abs(im) > 0 else shown(re_, ".4g")
 
 
 def inline_svg(svg: str) -> str:
@@ -118,13 +119,13 @@ def _checks_table(checks: list) -> str:
 
 
 def _where(values: dict, nominal: str = "nominal") -> str:
-    return " ".join(f"{k}={v:.4g}" for k, v in (values or {}).items() if v is not None) or nominal
+    return " ".join(f"{k}={shown(v, '.4g')}" for k, v in (values or {}).items() if v is not None) or nominal
 
 
 def _margin(margin, unit) -> str:
     if margin is None:
         return "no margin (not judged)"
-    return f"{margin:.3g}" + ("" if unit in (None, "-") else f" {unit}")
+    return shown(margin, ".3g") + ("" if unit in (None, "-") else f" {unit}")
 
 
 def _probability_rows(condition: dict) -> list[tuple]:

@@ -26,7 +26,7 @@ def _string(text: str) -> str:
 def _float(x: float) -> str:
     if not math.isfinite(x):
         raise ValueError(f"Out of range float values are not JSON compliant: {x!r}")
-    return float.__repr__(x)
+    return float.__repr__(x + 0.0)  # a negative zero is written 0.0
 
 
 def _key(key) -> str:
@@ -100,7 +100,7 @@ def dump(value, sink, indent: int = 2) -> None:
         """Append the text of ``v``: scalars inline (the common case), containers item by item."""
         t = type(v)
         if t is float:
-            put(float.__repr__(v) if v - v == 0.0 else _float(v))
+            put(float.__repr__(v + 0.0) if v - v == 0.0 else _float(v))  # + 0.0: never -0.0
         elif t is str:
             put(encode_basestring(v) if v.isascii() else _string(v))
         elif t is bool or v is None:

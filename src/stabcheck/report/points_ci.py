@@ -9,10 +9,11 @@ failed. github.py annotates each failing (point, rule); junit.py writes one test
 from __future__ import annotations
 
 from stabcheck.envelope.results import ALL_RULES
+from stabcheck.report.numbers import shown
 
 
 def values_text(values: dict) -> str:
-    return " ".join(f"{k}={v:g}" for k, v in values.items())
+    return " ".join(f"{k}={shown(v, 'g')}" for k, v in values.items())
 
 
 def rule_outcomes(point) -> dict:
@@ -27,14 +28,14 @@ def rule_outcomes(point) -> dict:
             p, low, high = probability.interval
             below = p < point.min_probability
             parts.append(
-                f"P(pass) {p:.4g} [{low:.4g}, {high:.4g}] of {probability.n} samples"
-                + (f" < {point.min_probability:g}" if below else "")
+                f"P(pass) {shown(p, '.4g')} [{shown(low, '.4g')}, {shown(high, '.4g')}] of {probability.n} samples"
+                + (f" < {shown(point.min_probability, 'g')}" if below else "")
             )
             if below:
                 passed = False
         worst = point.worst.get(check.rule)
         if worst is not None:
-            margin = "none (fails without a margin)" if worst.margin is None else f"{worst.margin:.3g}"
+            margin = "none (fails without a margin)" if worst.margin is None else shown(worst.margin, ".3g")
             unit = "" if worst.margin_unit in (None, "-") else f" {worst.margin_unit}"
             parts.append(f"worst case margin {margin}{unit} at {values_text(worst.values)}, found by {worst.found_by}")
             if worst.failed:
@@ -45,4 +46,4 @@ def rule_outcomes(point) -> dict:
 
 def all_text(point) -> str:
     probability = point.probability.get(ALL_RULES)
-    return "" if probability is None or probability.p is None else f"P(all rules pass) {probability.p:.4g}"
+    return "" if probability is None or probability.p is None else f"P(all rules pass) {shown(probability.p, '.4g')}"

@@ -14,18 +14,19 @@ from rich.table import Table
 from rich.text import Text
 
 from stabcheck.envelope.results import ALL_RULES
+from stabcheck.report.numbers import shown
 from stabcheck.vocabulary import DUTCH_ROLL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
 
 
 def fmt(x, digits: int = 3) -> str:
-    return "—" if x is None else f"{x + 0.0:.{digits}g}"
+    return "—" if x is None else shown(x, f".{digits}g")
 
 
 def margin_text(margin, unit) -> str:
     """'margin 0.12 1/s'; unit '-' (dimensionless) is left out."""
     if margin is None:
         return "no margin (not judged)"
-    return f"margin {margin:.3g}" + ("" if unit in (None, "-") else f" {unit}")
+    return f"margin {shown(margin, '.3g')}" + ("" if unit in (None, "-") else f" {unit}")
 
 
 def _exact(point, mode: str):
@@ -59,7 +60,7 @@ def points_table(envelope) -> Table:
         table.add_column(header, justify="left" if header == "rules" else "right", no_wrap=header != "rules")
     for point in envelope.points:
         sp, dr, roll = (_exact(point, m) for m in (SHORT_PERIOD, DUTCH_ROLL, ROLL_SUBSIDENCE))
-        cells = [f"{point.values[n]:g}" for n in names]
+        cells = [shown(point.values[n], "g") for n in names]
         cells += [
             fmt(sp and sp.natural_frequency),
             fmt(sp and sp.damping_ratio),
@@ -78,7 +79,7 @@ def worst_lines(envelope) -> list[Text]:
     out = []
     for rule, (point, check) in envelope.worst_points().items():
         word = "PASS" if check.passed else "FAIL"
-        where = " ".join(f"{k}={v:g}" for k, v in point.values.items())
+        where = " ".join(f"{k}={shown(v, 'g')}" for k, v in point.values.items())
         out.append(
             Text(
                 f"worst {rule} at {where}: {word}, {margin_text(check.margin, check.margin_unit)} ({check.message})",
@@ -101,11 +102,13 @@ def probability_table(envelope) -> Table:
             text = ""
             if worst is not None:
                 text = f"{margin_text(worst.margin, worst.margin_unit)} by {worst.found_by}"
+                if worst.message:  # what the rule measures there, e.g. the spiral's time to double
+                    text += f" ({worst.message})"
                 if worst.failed:
-                    text = "FAIL " + text + " at " + " ".join(f"{k}={v:.4g}" for k, v in worst.values.items())
+                    text = "FAIL " + text + " at " + " ".join(f"{k}={shown(v, '.4g')}" for k, v in worst.values.items())
             low_p = p is not None and rule != ALL_RULES and p < envelope.min_probability
             style = "bold red" if low_p or (worst is not None and worst.failed) else ""
-            cells = [] if single else [" ".join(f"{k}={v:g}" for k, v in point.values.items())]
+            cells = [] if single else [" ".join(f"{k}={shown(v, 'g')}" for k, v in point.values.items())]
             table.add_row(
                 *cells, Text(rule, style=style), fmt(p, 4), f"{fmt(low, 4)}–{fmt(high, 4)}", Text(text, style=style)
             )
@@ -130,7 +133,7 @@ def render(cond, console) -> None:
         console.print(
             Text(
                 f"redrawn samples (a normal draw of the wrong sign): {redrawn}; P(pass) below "
-                f"{envelope.min_probability:g} fails"
+                f"{shown(envelope.min_probability, 'g')} fails"
             )
         )
         if not envelope.worst_case:

@@ -13,6 +13,7 @@ from rich.console import Console, JustifyMethod
 from rich.table import Table
 from rich.text import Text
 
+from stabcheck.report.numbers import shown
 from stabcheck.text_safety import printable
 from stabcheck.vocabulary import DUTCH_ROLL, EXTRA_MODE_NAMES, LABEL, MODE_NAMES, MOTION_OF, UNIDENTIFIED
 
@@ -24,20 +25,20 @@ FOOTNOTE = "¹ the notes' Dutch-roll approximation (eq. 11) has no damping at it
 
 
 def fmt(x, digits: int = 3) -> str:
-    return "—" if x is None else f"{x + 0.0:.{digits}g}"
+    return "—" if x is None else shown(x, f".{digits}g")
 
 
 def fmt_root(z: complex) -> str:
     if z.imag == 0:
-        return f"{z.real:.4g}"
-    return f"{z.real + 0.0:.3g}±{abs(z.imag):.3g}j"
+        return shown(z.real, ".4g")
+    return f"{shown(z.real, '.3g')}±{shown(abs(z.imag), '.3g')}j"
 
 
 def fmt_error(error: float | None) -> str:
     """The asymptotic error in percent, capped at >999%."""
     if error is None:
         return ""
-    return ">999%" if error > MAX_ERROR else f"{100 * error:.0f}%"
+    return ">999%" if error > MAX_ERROR else f"{shown(100 * error, '.0f')}%"
 
 
 def _roots(c) -> str:
@@ -54,11 +55,11 @@ def _time(c) -> str:
     if c.neutral:
         return "neutral"
     if c.time_to_double is not None:
-        return f"t2 {c.time_to_double:.3g}"
+        return f"t2 {shown(c.time_to_double, '.3g')}"
     if c.time_constant is not None:
-        return f"τ {c.time_constant:.3g}"
+        return f"τ {shown(c.time_constant, '.3g')}"
     if c.time_to_half is not None:
-        return f"t½ {c.time_to_half:.3g}"
+        return f"t½ {shown(c.time_to_half, '.3g')}"
     return "—"
 
 
@@ -160,7 +161,7 @@ def _label(name: str) -> str:
 
 
 def _polar(ratio) -> str:
-    return "—" if ratio is None else f"{ratio.magnitude:.2g}∠{round(ratio.phase) + 0:d}°"
+    return "—" if ratio is None else f"{shown(ratio.magnitude, '.2g')}∠{round(ratio.phase) + 0:d}°"
 
 
 SHAPE_HEADERS = {"longitudinal": ("u/V", "α", "qc/2V", "θ"), "lateral": ("β", "pb/2V", "rb/2V", "φ")}
@@ -210,7 +211,7 @@ def nondimensional_table(analysis) -> Table:
     for row in rows:
         cells = []
         for key, value in row:
-            cells += [key, f"{value:.4g}"]
+            cells += [key, shown(value, ".4g")]
         table.add_row(*cells)
     return table
 
@@ -228,7 +229,8 @@ def render(
         for cond in result.conditions:
             analysis = cond.analysis
             c = analysis.condition
-            head = f"{printable(c.name)}: V {c.V:.4g}, ρ {c.rho:.4g}, CL {c.CL:.3g}, {c.axes} axes"
+            flight = f"V {shown(c.V, '.4g')}, ρ {shown(c.rho, '.4g')}, CL {shown(c.CL, '.3g')}"
+            head = f"{printable(c.name)}: {flight}, {c.axes} axes"
             console.print(Text(head, style="bold cyan"))
             console.print(modes_table(analysis), crop=False)  # too narrow even wrapped: the line runs on, never cut
             for note in footnotes(analysis):

@@ -297,6 +297,13 @@ def test_the_worst_case_covers_every_sample_even_beyond_three_sigma(run_cli, tmp
     assert point["failed_rules"] == ["spiral-time-to-double"]
     table = run_cli("--worst-case", path)
     assert table.exit_code == 1
-    (row,) = [line for line in table.stdout.splitlines() if "spiral-time-to-double" in line and "by " in line]
+    lines = table.stdout.splitlines()
+    (first,) = [i for i, line in enumerate(lines) if "spiral-time-to-double" in line and "by " in line]
+    cell = [lines[first]]  # the worst-case cell wraps onto lines whose other cells are empty
+    for line in lines[first + 1 :]:
+        if not line.startswith(" ") or not line.strip():
+            break
+        cell.append(line.strip())
+    row = " ".join(cell)
     t2 = LN2 / spiral_roots(np.array([0.0701]), np.array([worst["values"]["coefficients.Clb"]]))[0]
     assert f"time to double {t2:.3g} s < 20 s" in row, row

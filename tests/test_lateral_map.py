@@ -29,40 +29,55 @@ NAVION = ROOT / "aircraft" / "navion.yaml"
 def navion_map(steps=80):
     condition = load_file(NAVION).conditions[0]
     evaluate = lateral_map.stack_evaluator(condition)
+    characteristic = lateral_map.polynomial_evaluator(condition)
     x0, y0 = condition.lateral["Nv"], condition.lateral["Lv"]
-    x_range, y_range = lateral_map.default_ranges(x0, y0, evaluate)
-    grid = lateral_map.lateral_grid(evaluate, np.linspace(*x_range, steps), np.linspace(*y_range, steps))
+    x_range, y_range = lateral_map.default_ranges(x0, y0, characteristic)
+    x, y = np.linspace(*x_range, steps), np.linspace(*y_range, steps)
+    grid = lateral_map.lateral_grid(evaluate, characteristic, x, y)
     return condition, evaluate, grid, (x0, y0)
 
 
-def cell_variation(grid, z, x, y):
-    """max - min of z over the grid cell holding (x, y): the field's change across one cell."""
-    i = min(max(np.searchsorted(grid.x, x) - 1, 0), len(grid.x) - 2)
-    j = min(max(np.searchsorted(grid.y, y) - 1, 0), len(grid.y) - 2)
-    corners = z[j : j + 2, i : i + 2]
-    return float(np.nanmax(corners) - np.nanmin(corners))
+def test_the_characteristic_polynomial_is_the_one_of_the_roots():
+    """a4..a0 on a few grid points are numpy.poly of the engine-independent eigenvalues of M^-1 K (built by
+    numpy.linalg.eig from physics.equations' matrices), to 1e-9 of the largest coefficient."""
+    from stabcheck.physics import equations
+
+    condition = load_file(NAVION).conditions[0]
+    characteristic = lateral_map.polynomial_evaluator(condition)
+    nv, lv = condition.lateral["Nv"], condition.lateral["Lv"]
+    for x, y in [(nv, lv), (0.0, 0.0), (-2 * nv, 3 * lv), (4 * nv, -lv)]:
+        d = {**condition.lateral, "Nv": x, "Lv": y}
+        mass, stiffness = equations.lateral_matrices(
+            d, condition.mass.m, condition.mass.A, condition.mass.C, 0.0, condition.V, 0.0, 0.0, condition.g
+        )
+        expected = np.real(np.poly(np.linalg.eigvals(np.linalg.solve(mass, stiffness))))
+        found = characteristic(np.array([x]), np.array([y]))[0]
+        np.testing.assert_allclose(found, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
 
 
-def test_boundaries_are_where_the_exact_real_parts_cross_their_levels():
+def test_boundaries_are_polished_onto_the_crossing_and_labelled_by_the_named_root():
+    """At every boundary point the crossing function is zero to rounding (not to a grid cell: a step of one
+    cell moves it far from zero), and the root the engine names there (the Dutch roll's real part, the
+    spiral's root) is at the boundary's level."""
     _, evaluate, grid, _ = navion_map()
     records = lateral_map.boundaries(grid)
     kinds = {(r["mode"], r["kind"]) for r in records}
     assert kinds == {("dutch_roll", "neutral"), ("spiral", "neutral"), ("spiral", "time-to-double-20s")}
+    cell = np.array([grid.x[1] - grid.x[0], grid.y[1] - grid.y[0]])
     for record in records:
         points = np.asarray(record["points"])
-        dutch, spiral = evaluate(points[:, 0], points[:, 1])
-        value = dutch if record["mode"] == "dutch_roll" else spiral
         level = 0.0 if record["kind"] == "neutral" else math.log(2) / 20
-        field = grid.dutch_sigma if record["mode"] == "dutch_roll" else grid.spiral_lambda
-        for (x, y), v in zip(points, value - level, strict=True):
-            # Contour vertices lie on cell edges, found by linear interpolation: their error is second order,
-            # well under a tenth of the field's change across the cell (the grid's resolution).
-            assert abs(v) <= 0.1 * cell_variation(grid, field, x, y) + 1e-12, (record["mode"], x, y, v)
-        # and off the line the field is not zero: the test can fail
-        shifted = points + np.array([3 * (grid.x[1] - grid.x[0]), 0.0])
-        dutch, spiral = evaluate(shifted[:, 0], shifted[:, 1])
-        off = (dutch if record["mode"] == "dutch_roll" else spiral) - level
-        assert np.nanmedian(np.abs(off)) > 0.1 * np.nanmedian([cell_variation(grid, field, x, y) for x, y in points])
+        polynomial = grid.characteristic(points[:, 0], points[:, 1])
+        values = np.array([lateral_map.real_crossing(polynomial, level), lateral_map.pair_crossing(polynomial, level)])
+        moved = grid.characteristic(points[:, 0] + cell[0], points[:, 1] + cell[1])
+        off = np.array([lateral_map.real_crossing(moved, level), lateral_map.pair_crossing(moved, level)])
+        which = np.nanargmin(np.abs(values), axis=0)  # the crossing function that is zero there
+        here = np.abs(values[which, np.arange(len(points))])
+        there = np.abs(off[which, np.arange(len(points))])
+        assert np.all(here <= 1e-6 * np.nanmedian(there)), record["mode"]
+        dutch, spiral = evaluate(points[:, 0], points[:, 1])
+        named = dutch if record["mode"] == "dutch_roll" else spiral
+        np.testing.assert_allclose(named, level, atol=1e-6)
 
 
 def test_navion_point_is_in_the_all_stable_region():

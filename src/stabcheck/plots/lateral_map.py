@@ -1,23 +1,28 @@
 """The lateral stability map of the lecture notes' Fig. 5: weathercock stability against dihedral effect.
 
-On a grid over two parameters (by default Nv [force/velocity] and Lv [moment/velocity],
-or the coefficients Cnb and Clb [1/rad]) the exact Dutch-roll real part and the exact
-spiral root are evaluated through the stacked engine (``stack_evaluator``: the grid as one
-ConditionStack, engine.evaluate_stack, the modes as the engine names them), and the
-boundaries contoured (contourpy, matplotlib's contour generator):
+On a grid over two parameters (by default Nv [force/velocity] and Lv [moment/velocity], or the
+coefficients Cnb and Clb [1/rad]) the boundaries are where a lateral root crosses, computed from the
+characteristic polynomial of the exact model, p(λ) = det(λM − K) / det M = λ⁴ + a3 λ³ + a2 λ² + a1 λ + a0
+(SPEC section 1.1; ``characteristic_polynomial``), never from the modes' names:
 
-- Dutch roll neutral: Re lambda_dr = 0 (above it, at large -Lv, the Dutch roll diverges);
-- spiral neutral: lambda_s = 0 (below it, at large Nv, the spiral diverges);
-- spiral time to double = T2_min: lambda_s = ln 2 / T2_min [1/s] (T2_min = 20 s, notes §1.5).
+- a real root through zero: a0 = 0 (spiral neutral);
+- a real root through ln 2 / T2_min: p(ln 2 / T2_min) = 0 (the spiral doubles in T2_min = 20 s, notes §1.5);
+- a pair through the imaginary axis: Routh's discriminant a1 (a2 a3 − a1 a4) − a0 a3² = 0 with
+  ω² = a1 / a3 > 0 (Dutch roll neutral; a coupled roll–spiral pair, judged as the spiral, also crosses
+  there), and a pair through Re λ = ln 2 / T2_min: the same discriminant of p(μ + ln 2 / T2_min).
 
-The regions are named as in the notes' figure: "Dutch roll unstable", "all lateral
-modes stable", "spiral unstable" (lecture notes section 1.6, Fig. 5). The computation
-(``lateral_grid``, ``boundaries``) needs no drawing; ``draw_lateral_map`` draws.
+Each is contoured on the grid (contourpy, matplotlib's contour generator), every vertex polished by
+scipy.optimize.brentq along the contour's normal (exact to 1e-9 of the axis range, not to a grid cell), and
+labelled by the mode the engine names the crossing root there (``stack_evaluator``; a real root the
+engine does not name is the spiral's, a pair the Dutch roll's). The regions are named as in the notes'
+figure: "Dutch roll unstable", "all lateral modes stable", "spiral unstable" (lecture notes section 1.6,
+Fig. 5). The computation (``lateral_grid``, ``boundaries``) needs no drawing; ``draw_lateral_map`` draws.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 
@@ -32,24 +37,78 @@ BOTH_UNSTABLE = "Dutch roll and spiral unstable"
 
 @record(frozen=True)
 class LateralGrid:
-    """The exact lateral roots' summary on a grid: x (nx,), y (ny,), and (ny, nx) arrays [1/s]."""
+    """The exact lateral roots' summary on a grid: x (nx,), y (ny,), and (ny, nx) arrays [1/s].
+
+    ``polynomial`` (ny, nx, 5): a4..a0 of the characteristic polynomial at each grid point; ``evaluate`` and
+    ``characteristic`` the functions that gave the named real parts and the polynomial (the boundaries are
+    polished and labelled through them between grid points).
+    """
 
     x: np.ndarray
     y: np.ndarray
     dutch_sigma: np.ndarray
     spiral_lambda: np.ndarray
+    polynomial: np.ndarray
+    evaluate: Callable
+    characteristic: Callable
 
 
-def lateral_grid(evaluate, x_values, y_values) -> LateralGrid:
-    """Evaluate the Dutch-roll real part and the spiral root on the grid x_values x y_values.
+def lateral_grid(evaluate, characteristic, x_values, y_values) -> LateralGrid:
+    """Evaluate the Dutch-roll real part, the spiral root and the characteristic polynomial on the grid.
 
-    ``evaluate(x_grid, y_grid) -> (dutch_sigma, spiral_lambda)`` takes two (ny, nx) arrays
-    of parameter values and returns two arrays of that shape [1/s].
+    ``evaluate(x_grid, y_grid) -> (dutch_sigma, spiral_lambda)`` takes two (ny, nx) arrays of parameter
+    values and returns two arrays of that shape [1/s]; ``characteristic(x, y) -> (..., 5)`` the
+    coefficients a4..a0 (``polynomial_evaluator``).
     """
     x, y = np.asarray(x_values, float), np.asarray(y_values, float)
     x_grid, y_grid = np.meshgrid(x, y)
     dutch, spiral = evaluate(x_grid, y_grid)
-    return LateralGrid(x, y, np.asarray(dutch, float), np.asarray(spiral, float))
+    polynomial = np.asarray(characteristic(x_grid, y_grid), float)
+    return LateralGrid(x, y, np.asarray(dutch, float), np.asarray(spiral, float), polynomial, evaluate, characteristic)
+
+
+def characteristic_polynomial(stack) -> np.ndarray:
+    """(n, 5): a4..a0 of p(λ) = det(λM − K) / det M of each row's lateral motion (SPEC section 1.1).
+
+    M, K from physics.equations.lateral_matrices; the coefficients of the characteristic polynomial of
+    M⁻¹K by the Faddeev–LeVerrier recursion (Horn & Johnson, Matrix Analysis, 2nd ed., problem 2.4.P4:
+    B_0 = I, c_k = −tr(A B_(k−1)) / k, B_k = A B_(k−1) + c_k I), so a4 = 1. det M = m (AC − E²) > 0, so
+    p has the zeros and signs of det(λM − K).
+    """
+    from stabcheck.physics import equations
+    from stabcheck.vocabulary import LATERAL
+
+    f = stack.flight
+    d = stack.block(LATERAL)
+    U0, W0 = f["V"] * np.cos(f["alpha0"]), f["V"] * np.sin(f["alpha0"])
+    mass, stiffness = equations.lateral_matrices(
+        d, f["m"], f["A"], f["C"], f["E"], U0, W0, f["alpha0"] + f["gamma0"], f["g"]
+    )
+    a = equations.state_matrix(mass, stiffness)
+    out = np.empty(a.shape[:-2] + (5,))
+    out[..., 0] = 1.0
+    identity = np.eye(4)
+    b = np.broadcast_to(identity, a.shape)
+    for k in range(1, 5):
+        ab = a @ b
+        out[..., k] = -np.trace(ab, axis1=-2, axis2=-1) / k
+        b = ab + out[..., k, None, None] * identity
+    return out
+
+
+def polynomial_evaluator(
+    condition, x_key: str = "Nv", y_key: str = "Lv", coefficients: bool = False, density_ratio=1.0
+):
+    """``characteristic(x, y) -> (..., 5)``: a4..a0 (``characteristic_polynomial``) of the condition's lateral
+    motion with ``x_key``, ``y_key`` set to x, y (as ``lateral_stack``)."""
+
+    def characteristic(x, y):
+        shape = np.broadcast_shapes(np.shape(x), np.shape(y))
+        x, y = np.broadcast_to(x, shape), np.broadcast_to(y, shape)
+        stack = lateral_stack(condition, x_key, y_key, x, y, coefficients, density_ratio)
+        return characteristic_polynomial(stack).reshape(shape + (5,))
+
+    return characteristic
 
 
 def time_to_double_kind(limit: float) -> str:
@@ -57,30 +116,160 @@ def time_to_double_kind(limit: float) -> str:
     return f"time-to-double-{limit:g}s"
 
 
-def _lines(x, y, z, level: float) -> list:
+def shifted(polynomial: np.ndarray, c: float) -> np.ndarray:
+    """(..., 5) a4..a0 of q(μ) = p(μ + c): the polynomial seen from the line Re λ = c (Taylor's coefficients
+    q_k = p^(k)(c) / k!)."""
+    a = np.asarray(polynomial, float)
+    out = np.empty_like(a)
+    for k in range(5):  # q_k, the coefficient of mu^k, from p's coefficients of lambda^j, j >= k
+        out[..., 4 - k] = sum(math.comb(j, k) * a[..., 4 - j] * c ** (j - k) for j in range(k, 5))
+    return out
+
+
+def real_crossing(polynomial: np.ndarray, c: float) -> np.ndarray:
+    """p(c): zero where a real root is at λ = c."""
+    return shifted(polynomial, c)[..., 4]
+
+
+def pair_crossing(polynomial: np.ndarray, c: float) -> np.ndarray:
+    """Routh's discriminant of p(μ + c), a1 (a2 a3 − a1 a4) − a0 a3², where ω² = a1 / a3 > 0, else NaN:
+    zero where a pair is at λ = c ± jω (the discriminant is the product of the sums of two roots; it also
+    vanishes for two real roots c ± r, where ω² < 0, which is no crossing)."""
+    a4, a3, a2, a1, a0 = np.moveaxis(shifted(polynomial, c), -1, 0)
+    with np.errstate(all="ignore"):
+        routh = a1 * (a2 * a3 - a1 * a4) - a0 * a3**2
+        return np.where(a1 / a3 > 0, routh, np.nan)
+
+
+CROSSINGS = {"real": real_crossing, "pair": pair_crossing}
+
+
+def _lines(x, y, z, level: float = 0.0) -> list:
     import contourpy
 
     generator = contourpy.contour_generator(x, y, np.ma.masked_invalid(z), line_type=contourpy.LineType.Separate)
     return [np.asarray(line, float) for line in generator.lines(level) if len(line) >= 2]
 
 
+POLISH_TOLERANCE = 1e-12  # the root-finder's tolerance along the normal, in fractions of the axis ranges
+
+
+def polish(line: np.ndarray, function, span: np.ndarray, cell: float) -> np.ndarray:
+    """The contour vertices ``line`` (k, 2) moved onto the zero of ``function(x, y)`` (arrays (m,) -> (m,)) along
+    the contour's normal: a bracketing root-finder on the segment of +-cell (then 2, 4 cells) about each vertex
+    in axis-range fractions (``span``: the axis ranges), to POLISH_TOLERANCE. A vertex with no sign change
+    within 4 cells, or whose zero is not finite, is dropped (NaN row).
+
+    The root-finder is scipy's: ``scipy.optimize.elementwise.find_root`` (Chandrupatla's method, every vertex
+    at once) where scipy has it (1.15 on), else ``scipy.optimize.brentq`` vertex by vertex.
+    """
+    scaled = line / span
+    tangent = np.gradient(scaled, axis=0)
+    normal = np.column_stack([-tangent[:, 1], tangent[:, 0]])
+    normal /= np.hypot(normal[:, 0], normal[:, 1])[:, None]
+
+    def along(t, px, py, nx, ny):
+        return function((px + t * nx) * span[0], (py + t * ny) * span[1])
+
+    args = (scaled[:, 0], scaled[:, 1], normal[:, 0], normal[:, 1])
+    low, high = np.full(len(line), np.nan), np.full(len(line), np.nan)
+    for width in (cell, 2 * cell, 4 * cell):
+        todo = np.isnan(low)
+        if not todo.any():
+            break
+        part = tuple(a[todo] for a in args)
+        f_low, f_high = along(-width, *part), along(width, *part)
+        ok = np.isfinite(f_low) & np.isfinite(f_high) & (f_low * f_high <= 0)
+        index = np.flatnonzero(todo)[ok]
+        low[index], high[index] = -width, width
+    found = np.flatnonzero(~np.isnan(low))
+    t = np.full(len(line), np.nan)
+    if len(found):
+        t[found] = _bracketed_roots(along, low[found], high[found], tuple(a[found] for a in args))
+    with np.errstate(invalid="ignore"):
+        value = along(np.nan_to_num(t), *args)
+    t[~np.isfinite(value)] = np.nan
+    return (scaled + t[:, None] * normal) * span
+
+
+def _bracketed_roots(f, low: np.ndarray, high: np.ndarray, args: tuple) -> np.ndarray:
+    """The root of f(t, *args) in [low, high] for each element (f changes sign there, or is zero at an end)."""
+    f_low, f_high = f(low, *args), f(high, *args)
+    out = np.where(f_low == 0, low, np.where(f_high == 0, high, np.nan))
+    inner = np.flatnonzero(np.isnan(out))
+    if not len(inner):
+        return out
+    part = tuple(a[inner] for a in args)
+    try:
+        from scipy.optimize.elementwise import find_root
+    except ImportError:  # scipy before 1.15
+        from scipy.optimize import brentq
+
+        out[inner] = [
+            brentq(
+                lambda t, row=row: float(f(np.array([t]), *(np.array([a]) for a in row))[0]),
+                lo,
+                hi,
+                xtol=POLISH_TOLERANCE,
+            )
+            for lo, hi, row in zip(low[inner], high[inner], zip(*part, strict=True), strict=True)
+        ]
+        return out
+    result = find_root(f, (low[inner], high[inner]), args=part, tolerances={"xatol": POLISH_TOLERANCE, "fatol": 0.0})
+    out[inner] = np.where(result.success, result.x, np.nan)
+    return out
+
+
+def crossing_mode(evaluate, x, y, kind: str, level: float) -> list[str]:
+    """The mode whose root crosses at each point (x, y): the engine's name for it (``evaluate``: the named real
+    parts), the closer of the Dutch roll and the spiral (a roll–spiral pair is judged as the spiral) to the
+    level; a root the engine names neither is the spiral's when real, the Dutch roll's when a pair."""
+    dutch, spiral = (np.asarray(v, float).reshape(-1) for v in evaluate(np.asarray(x), np.asarray(y)))
+    tolerance = 1e-6 * (1.0 + abs(level))
+    out = []
+    for d, s in zip(np.abs(dutch - level), np.abs(spiral - level), strict=True):
+        if d <= tolerance or s <= tolerance:
+            out.append(DUTCH_ROLL if d < s or not s <= tolerance else SPIRAL)
+        else:
+            out.append(SPIRAL if kind == "real" else DUTCH_ROLL)
+    return out
+
+
 def boundaries(grid: LateralGrid, altitude: float | None = None, spiral_limit: float = 20.0) -> list[dict]:
-    """The map's boundary polylines, as SPEC section 7's JSON records.
+    """The map's boundary polylines, as SPEC section 7's JSON records: where a lateral root crosses.
 
     Returns [{"mode": "dutch_roll" | "spiral", "kind": "neutral" | "time-to-double-20s",
-    "altitude": altitude, "points": [[x, y], ...]}], one record per polyline, in the grid's
-    parameter values. ``spiral_limit``: the spiral's least time to double T2_min [s]; its line is
-    lambda_s = ln 2 / T2_min.
+    "altitude": altitude, "points": [[x, y], ...]}], one record per polyline, in the grid's parameter
+    values. Neutral: a root crosses Re λ = 0; time to double: Re λ = ln 2 / T2_min (``spiral_limit``
+    T2_min [s]), a line drawn for the spiral only (the rule that judges it). Each contour vertex is polished
+    onto the crossing (``polish``) and labelled by its root's mode (``crossing_mode``); a polyline is split
+    where the label changes.
     """
-    wanted = (
-        (DUTCH_ROLL, "neutral", grid.dutch_sigma, 0.0),
-        (SPIRAL, "neutral", grid.spiral_lambda, 0.0),
-        (SPIRAL, time_to_double_kind(spiral_limit), grid.spiral_lambda, math.log(2.0) / spiral_limit),
-    )
+    span = np.array([np.ptp(grid.x), np.ptp(grid.y)])
+    span = np.where(span > 0, span, 1.0)
+    cell = 1.0 / (max(len(grid.x), len(grid.y)) - 1)
+    levels = (("neutral", 0.0), (time_to_double_kind(spiral_limit), math.log(2.0) / spiral_limit))
     out = []
-    for mode, kind, z, level in wanted:
-        for line in _lines(grid.x, grid.y, z, level):
-            out.append({"mode": mode, "kind": kind, "altitude": altitude, "points": line.tolist()})
+    for kind, level in levels:
+        for crossing, f in CROSSINGS.items():
+
+            def function(x, y, f=f, level=level):
+                return f(grid.characteristic(x, y), level)
+
+            for line in _lines(grid.x, grid.y, f(grid.polynomial, level)):
+                points = polish(line, function, span, cell)
+                points = points[np.all(np.isfinite(points), axis=1)]
+                if len(points) < 2:
+                    continue
+                modes = crossing_mode(grid.evaluate, points[:, 0], points[:, 1], crossing, level)
+                start = 0
+                for i in range(1, len(points) + 1):
+                    if i < len(points) and modes[i] == modes[start]:
+                        continue
+                    if i - start >= 2 and (modes[start] == SPIRAL or kind == "neutral"):
+                        run = points[start:i] + 0.0  # + 0.0: no negative zero in the JSON
+                        out.append({"mode": modes[start], "kind": kind, "altitude": altitude, "points": run.tolist()})
+                    start = i
     return out
 
 
@@ -203,26 +392,37 @@ def stack_evaluator(
     return evaluate
 
 
-def default_ranges(x0: float, y0: float, evaluate, factor: float = 3.0, steps: int = 41) -> tuple:
+def default_ranges(x0: float, y0: float, characteristic, factor: float = 3.0, steps: int = 41) -> tuple:
     """x and y ranges about the aircraft's point (x0, y0) that show both neutral boundaries, if found.
 
-    Starts at [0, factor x0] by [factor y0, 0] (y is Lv or Clb, negative for a stable dihedral
-    effect) and widens up to four times until the Dutch-roll and the spiral neutral lines both
-    cross the grid.
+    Starts at [0, factor x0] by [factor y0, 0] (y is Lv or Clb, negative for a stable dihedral effect) and
+    widens up to four times until a real root and a pair both cross zero on the grid (the spiral's and the
+    Dutch roll's neutral boundaries: ``characteristic``, the polynomial of ``polynomial_evaluator``). A value
+    that is zero (a derivative the file leaves out or writes 0) has no size of its own: its range is
+    +-factor x the other value's size (the default axes Nv, Lv or Cnb, Clb share a unit), or +-factor.
     """
+    scale = max(abs(x0), abs(y0)) or 1.0
     for _ in range(5):
-        x_range = (0.0, factor * x0) if x0 > 0 else (factor * x0, -factor * x0)
-        y_range = (factor * y0, 0.0) if y0 < 0 else (-factor * abs(y0), factor * abs(y0))
-        grid = lateral_grid(evaluate, np.linspace(*x_range, steps), np.linspace(*y_range, steps))
-        found = {b["mode"] for b in boundaries(grid) if b["kind"] == "neutral"}
-        if found == {DUTCH_ROLL, SPIRAL}:
+        x_size, y_size = factor * (abs(x0) or scale), factor * (abs(y0) or scale)
+        x_range = (0.0, x_size) if x0 > 0 else (-x_size, x_size)
+        y_range = (-y_size, 0.0) if y0 < 0 else (-y_size, y_size)
+        x, y = np.linspace(*x_range, steps), np.linspace(*y_range, steps)
+        polynomial = characteristic(*np.meshgrid(x, y))
+        if all(_lines(x, y, f(polynomial, 0.0)) for f in CROSSINGS.values()):
             break
         factor *= 2
     return x_range, y_range
 
 
 def draw_lateral_map(
-    ax, grids: list, point: tuple, x_label: str, y_label: str, spiral_limit: float = 20.0, negate_y: bool = True
+    ax,
+    grids: list,
+    point: tuple,
+    x_label: str,
+    y_label: str,
+    spiral_limit: float = 20.0,
+    negate_y: bool = True,
+    records: list | None = None,
 ) -> dict:
     """Draw the notes' Fig. 5 from one grid per altitude: boundaries, labelled regions, the aircraft.
 
@@ -232,6 +432,7 @@ def draw_lateral_map(
     point : the aircraft's (x0, y0) in the grid's parameter values.
     x_label, y_label : axis labels with units (the y label of the plotted quantity, e.g. "−Lv [lbf s/ft]").
     negate_y : plot -y upwards, as the notes plot the dihedral effect -Lv.
+    records : the grids' boundaries when already computed (``boundaries`` of each grid, in order).
 
     Returns {"boundaries": the records drawn (``boundaries``), "regions": {label: (x, y)} where each
     region label was written (parameter values), "point": point, "point_region": region label}.
@@ -240,22 +441,25 @@ def draw_lateral_map(
     styles = ("-", "--", "-.", ":")
     drawn, labels = [], {}
     colours = {(DUTCH_ROLL, "neutral"): "tab:red", (SPIRAL, "neutral"): "tab:blue"}
-    for i, (altitude, grid) in enumerate(grids):
-        style = styles[i % len(styles)]
+    if records is None:
+        records = [b for altitude, grid in grids for b in boundaries(grid, altitude, spiral_limit)]
+    order = [altitude for altitude, _ in grids]
+    for boundary in records:
+        altitude = boundary["altitude"]
+        style = styles[order.index(altitude) % len(styles)]
         suffix = "" if altitude is None else f", altitude {altitude:g}"
-        for boundary in boundaries(grid, altitude, spiral_limit):
-            xy = np.asarray(boundary["points"])
-            colour = colours.get((boundary["mode"], boundary["kind"]), "tab:purple")
-            name = f"{LABEL[boundary['mode']]} neutral"
-            if boundary["kind"] != "neutral":
-                name = f"spiral doubles in {spiral_limit:g} s"
-            legend = f"{name}{suffix}"
-            first = legend not in labels
-            labels[legend] = True
-            ax.plot(
-                xy[:, 0], sign * xy[:, 1], color=colour, linestyle=style, linewidth=1.4, label=legend if first else None
-            )
-            drawn.append(boundary)
+        xy = np.asarray(boundary["points"])
+        colour = colours.get((boundary["mode"], boundary["kind"]), "tab:purple")
+        name = f"{LABEL[boundary['mode']]} neutral"
+        if boundary["kind"] != "neutral":
+            name = f"spiral doubles in {spiral_limit:g} s"
+        legend = f"{name}{suffix}"
+        first = legend not in labels
+        labels[legend] = True
+        ax.plot(
+            xy[:, 0], sign * xy[:, 1], color=colour, linestyle=style, linewidth=1.4, label=legend if first else None
+        )
+        drawn.append(boundary)
     # Region labels at the grid cell deepest inside each region of the first grid.
     _, grid0 = grids[0]
     x_grid, y_grid = np.meshgrid(grid0.x, grid0.y)

@@ -65,10 +65,11 @@ def _block_of(path: str, index: int) -> str | None:
 def lateral_map_data(path: str, options: dict, evaluator=None) -> tuple:
     """The map of one file's condition: (grids [(altitude, LateralGrid)], SPEC section 7 JSON dict, T2_min [s]).
 
-    ``evaluator``: the factory of the grid's evaluation, ``evaluator(condition, x_key, y_key, coefficients,
+    ``evaluator``: the factory of the grid's named real parts, ``evaluator(condition, x_key, y_key, coefficients,
     density_ratio, config) -> evaluate(x_grid, y_grid) -> (dutch_sigma, spiral_lambda)`` [1/s], with x_key,
     y_key the coefficients (Cnb, ...) of a coefficients block, else the derivatives (Nv, ...) (default
-    ``lateral_map.stack_evaluator``: the stacked engine).
+    ``lateral_map.stack_evaluator``: the stacked engine); they shade the regions and label the boundaries,
+    which are where the characteristic polynomial says a root crosses (``lateral_map.boundaries``).
     """
     from stabcheck.io.atmosphere import density
     from stabcheck.plots import lateral_map as lm
@@ -91,9 +92,9 @@ def lateral_map_data(path: str, options: dict, evaluator=None) -> tuple:
     coefficients = block == "coefficients"
     grid_keys = (x_path.rpartition(".")[2], y_path.rpartition(".")[2]) if coefficients else (x_key, y_key)
     config = options.get("config")
-    nominal = factory(condition, *grid_keys, coefficients, 1.0, config)
     x_range, y_range = options.get("x_range"), options.get("y_range")
     if x_range is None or y_range is None:
+        nominal = lm.polynomial_evaluator(condition, *grid_keys, coefficients, 1.0)
         found_x, found_y = lm.default_ranges(point[0], point[1], nominal)
         x_range, y_range = x_range or found_x, y_range or found_y
     altitudes = options.get("altitudes") or [None]
@@ -110,8 +111,10 @@ def lateral_map_data(path: str, options: dict, evaluator=None) -> tuple:
         if altitude is not None and block == "coefficients":
             ratio = density(altitude, result.aircraft.units) / condition.rho
         evaluate = factory(condition, *grid_keys, coefficients, ratio, config)
+        characteristic = lm.polynomial_evaluator(condition, *grid_keys, coefficients, ratio)
         (x_low, x_high), (y_low, y_high) = x_range, y_range
-        grid = lm.lateral_grid(evaluate, np.linspace(x_low, x_high, steps), np.linspace(y_low, y_high, steps))
+        x_values, y_values = np.linspace(x_low, x_high, steps), np.linspace(y_low, y_high, steps)
+        grid = lm.lateral_grid(evaluate, characteristic, x_values, y_values)
         grids.append((altitude, grid))
     records = [b for altitude, grid in grids for b in lm.boundaries(grid, altitude, spiral_limit)]
     data = {
@@ -120,9 +123,9 @@ def lateral_map_data(path: str, options: dict, evaluator=None) -> tuple:
         "units": result.aircraft.units,
         "x": x_path,
         "y": y_path,
-        "x_range": list(map(float, x_range)),
-        "y_range": list(map(float, y_range)),
-        "point": [float(point[0]), float(point[1])],
+        "x_range": [float(v) + 0.0 for v in x_range],
+        "y_range": [float(v) + 0.0 for v in y_range],
+        "point": [float(point[0]) + 0.0, float(point[1]) + 0.0],
         "boundaries": records,
     }
     return grids, data, spiral_limit
@@ -168,6 +171,7 @@ def map_files(paths, output: str | None = None, options: dict | None = None, eva
             axis_label(data["x"], units),
             axis_label(data["y"], units, negate=True),
             spiral_limit,
+            records=data["boundaries"],
         )
         ax.set_title(f"{data['aircraft']} — {data['condition']}: lateral stability (notes Fig. 5)", fontsize=10)
         save(fig, output, options.get("show", False))

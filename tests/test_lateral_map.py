@@ -194,3 +194,27 @@ def test_the_stacked_evaluator_holds_dimensional_derivatives_as_written():
     assert spiral[1] > spiral[0]  # more weathercock stability moves the spiral towards divergence (notes Fig. 5)
     with pytest.raises(ValueError, match="held as written"):
         lateral_map.stack_evaluator(condition, "Nv", "Lv", False, 0.8)(np.array([nv]), np.array([lv]))
+
+
+@pytest.mark.parametrize("vectorised", [True, False])
+def test_polish_finds_the_zero_along_the_normal_with_either_root_finder(monkeypatch, vectorised):
+    """A line of vertices near the zero set of f = (x - 0.3)(1 + y) + 0.1 y (a curve, x = 0.3 - 0.1 y / (1 + y))
+    is moved onto it to 1e-12 of the range, by scipy's elementwise find_root or, without it (scipy before
+    1.15), by brentq vertex by vertex; a vertex with no zero within 4 cells is dropped."""
+    import sys
+
+    if not vectorised:
+        monkeypatch.setitem(sys.modules, "scipy.optimize.elementwise", None)  # its import raises ImportError
+    y = np.linspace(0.0, 1.0, 11)
+    exact = 0.3 - 0.1 * y / (1 + y)
+    line = np.column_stack([exact + 0.01 * np.cos(7 * y), y])  # off the curve by up to a cell
+
+    def function(px, py):
+        return (px - 0.3) * (1 + py) + 0.1 * py
+
+    span, cell = np.array([1.0, 1.0]), 0.02
+    polished = lateral_map.polish(line, function, span, cell)
+    assert np.all(np.isfinite(polished))
+    np.testing.assert_allclose(function(polished[:, 0], polished[:, 1]), 0.0, atol=1e-12)
+    far = lateral_map.polish(line + [0.5, 0.0], function, span, cell)  # no zero within 4 cells: dropped
+    assert np.isnan(far).all()

@@ -14,7 +14,7 @@ from stabcheck import engine
 from stabcheck.report import github, junit
 from stabcheck.report.json_report import json_report
 from stabcheck.report.table import render
-from stabcheck.text_safety import github_data, github_property, printable, xml_text
+from stabcheck.text_safety import github_data, github_property, json_safe, printable, xml_text
 from tests.conftest import REFERENCE
 
 BASE = (REFERENCE / "etkin-747-cruise.yaml").read_text()
@@ -100,3 +100,9 @@ def test_json_report_text_is_valid_utf8_rendered_or_streamed(nasty_results):
     assert "".join(pieces) == text
     data = json.loads(text.encode("utf-8").decode("utf-8"))
     assert data["files"][0]["path"].endswith("caf\\xe9\n.yaml")
+
+
+def test_json_safe_makes_every_negative_zero_positive():
+    """The JSON report never writes -0.0: as a value, in a list, or as a key (json.dumps writes -0.0 as given)."""
+    value = {-0.0: [-0.0, 0.0, -1e-300], "x": (-0.0,), "n": None}
+    assert json.dumps(json_safe(value)) == '{"0.0": [0.0, 0.0, -1e-300], "x": [0.0], "n": null}'

@@ -97,11 +97,14 @@ def spreadsheet_cell(text) -> str:
 
 
 def json_safe(value):
-    """``value`` (dicts, lists, strings, numbers) with every string and key passed through ``no_surrogates``."""
+    """``value`` (dicts, lists, strings, numbers) with every string and key passed through ``no_surrogates``, and
+    every negative zero made 0.0 (a report never shows -0.0)."""
     if isinstance(value, str):
         return no_surrogates(value)
+    if isinstance(value, float):
+        return value + 0.0
     if isinstance(value, dict):
-        return {json_safe(k) if isinstance(k, str) else k: json_safe(v) for k, v in value.items()}
+        return {json_safe(k): json_safe(v) for k, v in value.items()}
     if type(value) is list or type(value) is tuple:
         return [json_safe(v) for v in value]
     return value  # a number, None, or a lazily built array whose items are made safe as they are made

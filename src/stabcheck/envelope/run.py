@@ -16,6 +16,9 @@ so memory does not grow with the number of samples. The worst samples seed the w
 
 from __future__ import annotations
 
+import dataclasses
+import math
+
 import numpy as np
 
 from stabcheck import batch
@@ -144,9 +147,14 @@ def _uncertain(condition, row, point: PointResult, config, grading, options) -> 
     passes, evaluated = np.zeros(len(rules), np.int64), np.zeros(len(rules), np.int64)
     all_pass = redrawn = 0
     keep_m, keep_x = np.empty((0, len(rules))), np.empty((0, len(spec.names)))
+    least, greatest = np.full(len(spec.names), np.inf), np.full(len(spec.names), -np.inf)  # the values drawn
     for start in range(0, spec.samples, CHUNK):
         drawn, redraws = draw_chunk(spec, nominal, spec.seed, start, min(CHUNK, spec.samples - start))
         x = np.column_stack([drawn[n] for n in spec.names])
+        least, greatest = (
+            np.minimum(least, x.min(axis=0, initial=np.inf)),
+            np.maximum(greatest, x.max(axis=0, initial=-np.inf)),
+        )
         rows = np.column_stack([np.broadcast_to(row, (len(x), len(row))), x])
         redrawn += redraws
         bad, passed, margin, ok = _stack_arrays(condition, names, rows, config, grading, rules, options.progress)
@@ -161,7 +169,22 @@ def _uncertain(condition, row, point: PointResult, config, grading, options) -> 
     probability[ALL_RULES] = Probability(int(all_pass), spec.samples)
     worst = {}
     if options.worst_case:
-        worst = _search(condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config, grading, options)
+        drawn_range = {n: (lo, hi) for n, lo, hi in zip(spec.names, least, greatest, strict=True) if lo <= hi}
+        worst = _search(
+            condition,
+            names,
+            row,
+            spec,
+            nominal,
+            rules,
+            point,
+            keep_m,
+            keep_x,
+            drawn_range,
+            config,
+            grading,
+            options,
+        )
     return PointResult(
         point.name,
         point.values,
@@ -176,10 +199,14 @@ def _uncertain(condition, row, point: PointResult, config, grading, options) -> 
     )
 
 
-def _search(condition, names, row, spec, nominal, rules, point, keep_m, keep_x, config, grading, options) -> dict:
+def _search(
+    condition, names, row, spec, nominal, rules, point, keep_m, keep_x, drawn_range, config, grading, options
+) -> dict:
     """Per rule with a margin, the least margin over the uncertainty box (differential evolution seeded with the
-    worst samples), every evaluation through _stack_arrays, shared between rules by a cache."""
-    bounds = search_bounds(spec, nominal)
+    worst samples), every evaluation through _stack_arrays, shared between rules by a cache. The box covers every
+    sample (``drawn_range``: the least and greatest value drawn per parameter); the least sampled margin is that
+    of every sample (``keep_m`` keeps each rule's least); each worst case carries its check's message there."""
+    bounds = search_bounds(spec, nominal, drawn_range)
     cache: dict = {}
 
     def margins(x: np.ndarray) -> np.ndarray:
@@ -204,6 +231,7 @@ def _search(condition, names, row, spec, nominal, rules, point, keep_m, keep_x, 
             values = margins(x)[:, j]
             return np.where(np.isfinite(values), values, PENALTY)
 
+        least = float(np.min(keep_m[:, j])) if len(keep_m) else math.inf
         found = worst_case(
             rule_margin,
             bounds,
@@ -211,6 +239,7 @@ def _search(condition, names, row, spec, nominal, rules, point, keep_m, keep_x, 
             seed=spec.seed,
             maxiter=SEARCH_ITERATIONS,
             popsize=SEARCH_POPULATION,
+            sampled_margin=least if math.isfinite(least) else None,
         )
         margin = None if found.margin <= -PENALTY / 2 else found.margin
         sampled = found.sampled_margin
@@ -218,9 +247,35 @@ def _search(condition, names, row, spec, nominal, rules, point, keep_m, keep_x, 
             margin,
             check.margin_unit,
             {n: float(v) for n, v in zip(spec.names, found.x, strict=True)},
-            found.margin < 0,
+            found.failed,
             found.found_by,
             None if sampled is None or sampled <= -PENALTY / 2 else sampled,
             found.evaluations,
         )
+    return _with_messages(out, condition, names, row, config, grading)
+
+
+def _with_messages(worst: dict, condition, names, row, config, grading) -> dict:
+    """Each worst case with its rule's message at its parameters (e.g. the spiral's "time to double 19.7 s <
+    20 s"), from one stack of those conditions (envelope.points, batch.check_chunks, as every grid point)."""
+    if not worst:
+        return worst
+    x = np.array([list(w.values.values()) for w in worst.values()], float)
+    rows = np.column_stack([np.broadcast_to(row, (len(x), len(row))), x])
+    built = build_points(condition, names, rows)
+    messages: dict = dict(built.problems)  # row -> the problem text of a row that is not a valid condition
+    index = np.flatnonzero(built.valid)
+    if len(index):
+        (checked,) = batch.check_chunks(built.stack, config, grading, chunk=len(index))
+        for k, i in enumerate(index):
+            failure = checked.analysis.failure(k)
+            result = batch.ConditionResult(source=(checked, k), failure=failure)
+            messages[int(i)] = str(failure) if failure is not None else result
+    out = {}
+    for n, (rule, w) in enumerate(worst.items()):
+        got = messages.get(n)
+        if isinstance(got, batch.ConditionResult):
+            check = next((c for c in got.checks if c.rule == rule), None)
+            got = None if check is None else check.message
+        out[rule] = dataclasses.replace(w, message=got)
     return out

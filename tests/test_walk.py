@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import json
 import os
+import subprocess
+import sys
 
 import pytest
 
-from stabcheck.io.walk import SKIP_CONFIG, SKIP_NOT_AIRCRAFT, expand_paths
+from stabcheck.io.walk import MAX_CANDIDATE_BYTES, SKIP_CONFIG, SKIP_NOT_AIRCRAFT, expand_paths
 from tests.conftest import REFERENCE
 
 AIRCRAFT = (REFERENCE / "etkin-747-cruise.yaml").read_text()
@@ -88,6 +90,93 @@ def test_files_without_a_stabcheck_key_are_skipped_visibly_and_never_one_that_ha
     assert result.files == tuple(
         str(tmp_path / n) for n in ("late.yaml", "only-comments.yaml", "plane.yaml", "quoted.yaml")
     )
+
+
+# Designs whose `stabcheck` key is written another valid YAML way: each must be checked, never skipped.
+HIDDEN_KEYS = {
+    "anchor.yaml": "&top stabcheck: 1\naircraft: x\n",
+    "tagged.yaml": "!!str stabcheck: 1\naircraft: x\n",
+    "explicit.yaml": "? stabcheck\n: 1\naircraft: x\n",
+    "escaped.yaml": '"st\\x61bcheck": 1\naircraft: x\n',
+    "unicode-escape.yaml": '"stab\\u0063heck": 1\naircraft: x\n',
+    "single-quoted.yaml": "'stabcheck': 1\naircraft: x\n",
+    "flow.yaml": "{aircraft: x, stabcheck: 1}\n",
+    "long-first-value.yaml": "aircraft: " + "y" * 40_000 + "\nstabcheck: 1\n",
+    "long-comment.yaml": "aircraft: x\n" + "# note\n" * 5_000 + "stabcheck: 1\n",
+    "merge.yaml": "<<: {stabcheck: 1}\naircraft: x\n",
+    "second-document.yaml": "kind: notes\n---\nstabcheck: 1\naircraft: x\n",
+    "indented-document.yaml": "--- \n  stabcheck: 1\n  aircraft: x\n",
+    "complex-key.yaml": "? [a, b]\n: 1\naircraft: x\n",
+    "tagged-mapping.yaml": "--- !aircraft\naircraft: x\n",
+}
+# Files that are not a plain mapping (or not YAML at all): checked, so they fail loudly.
+NOT_PLAIN = {
+    "broken.yaml": "aircraft: [x\n",
+    "list.yaml": "- stabcheck: 1\n",
+    "scalar.yaml": "just words\n",
+    "empty.yaml": "",
+    "latin1.yaml": None,  # bytes that are not UTF-8
+}
+
+
+@pytest.mark.parametrize("name", sorted(HIDDEN_KEYS))
+def test_a_design_whose_key_is_written_another_way_is_checked_not_skipped(tmp_path, name):
+    tree(tmp_path, {"ci.yml": "name: ci\n", name: HIDDEN_KEYS[name]})
+    result = expand_paths([tmp_path])
+    assert result.files == (str(tmp_path / name),)
+    assert dict(result.skipped) == {str(tmp_path / "ci.yml"): SKIP_NOT_AIRCRAFT}
+
+
+@pytest.mark.parametrize("name", sorted(NOT_PLAIN))
+def test_a_file_that_is_not_a_plain_mapping_is_checked_and_fails_loudly(tmp_path, name):
+    if NOT_PLAIN[name] is None:
+        (tmp_path / name).write_bytes(b"aircraft: caf\xe9\n")
+    else:
+        tree(tmp_path, {name: NOT_PLAIN[name]})
+    assert expand_paths([tmp_path]).files == (str(tmp_path / name),)
+    report = _check_json(tmp_path)
+    assert report["returncode"] == 2
+    assert report["files"][0]["error"] is not None
+
+
+@pytest.mark.parametrize("key", ["stabchek", "stabCheck", "STABCHECK", "stab_check", "stabcheck_", "sabcheck"])
+def test_a_misspelt_key_is_an_error_with_a_suggestion_not_a_skip(tmp_path, key):
+    tree(tmp_path, {"plane.yaml": f"{key}: 1\naircraft: x\n"})
+    result = expand_paths([tmp_path])
+    assert result.skipped == () and result.files == ()
+    (entry,) = result.errors
+    assert entry.path == str(tmp_path / "plane.yaml")
+    assert repr(key) in entry.error and "`stabcheck: 1`" in entry.error
+
+
+def test_documents_that_are_all_plain_mappings_without_the_key_are_skipped(tmp_path):
+    manifests = "kind: Service\nmetadata: {name: a}\n---\nkind: Deployment\nspec: {replicas: 2}\n"
+    tree(tmp_path, {"deploy.yaml": manifests, "plane.yaml": AIRCRAFT, "stab.yaml": "stable: true\n"})
+    result = expand_paths([tmp_path])
+    assert result.files == (str(tmp_path / "plane.yaml"),)
+    assert dict(result.skipped) == {
+        str(tmp_path / "deploy.yaml"): SKIP_NOT_AIRCRAFT,
+        str(tmp_path / "stab.yaml"): SKIP_NOT_AIRCRAFT,
+    }
+
+
+def test_a_candidate_over_the_size_limit_is_an_error_not_a_skip(tmp_path):
+    tree(tmp_path, {"big.yaml": "notes: " + "x" * (MAX_CANDIDATE_BYTES + 10) + "\n"})
+    (entry,) = expand_paths([tmp_path]).errors
+    assert entry.path == str(tmp_path / "big.yaml") and "larger than" in entry.error
+
+
+def _check_json(folder) -> dict:
+    """The command's JSON report on a folder, with its exit code."""
+    done = subprocess.run(
+        [sys.executable, "-m", "stabcheck", "--format", "json", str(folder)],
+        check=False,
+        capture_output=True,
+        text=True,
+    )
+    report = json.loads(done.stdout)
+    report["returncode"] = done.returncode
+    return report
 
 
 def test_a_directory_with_only_skipped_files_is_an_error(tmp_path):

@@ -13,12 +13,15 @@ The rules, each visible in the ``WalkResult`` so the command can print them:
   holding a ``pyvenv.cfg`` (a virtual environment), and whatever an ``exclude``
   glob matches (against the path relative to the argument, in ``/`` form, or the
   bare name).
-- A candidate whose first ``HEAD_BYTES`` bytes show top-level keys but no
-  top-level ``stabcheck:`` key is listed in ``skipped`` with the reason (a
-  ``stabcheck.yaml`` configuration, or "not an aircraft file (no `stabcheck:`
-  key)"). A file that has ``stabcheck:`` at its top is never skipped; one whose
-  head shows no key at all (only comments, a flow mapping, text that is not UTF-8)
-  is checked, so it fails loudly rather than being dropped.
+- A candidate is read whole (up to the aircraft file's size limit) and composed as YAML, without
+  constructing anything. It is listed in ``skipped`` with the reason (a ``stabcheck.yaml``
+  configuration, or "not an aircraft file (no `stabcheck:` key)") only when it provably is not a
+  design: every document in it is a mapping whose top-level keys are all plain strings, none of them
+  ``stabcheck`` (however it is written: quoted, escaped, tagged, anchored, as an explicit ``? `` key)
+  and no merge key ``<<``. Anything else is checked, so it fails loudly rather than being dropped: a
+  file that does not parse, is empty, is not UTF-8, is over the size limit, or whose top level is not
+  a mapping. A top-level key that looks like a misspelt ``stabcheck`` (``stabchek``, ``stabCheck``:
+  at most two edits away, ignoring case) is an error with the suggestion, never a skip.
 - Errors (the command exits 2), each naming the path: a folder that cannot be
   listed, a candidate that cannot be read, a dangling symbolic link or a FIFO,
   device or socket with a candidate's name, a symbolic link that leads back into
@@ -30,24 +33,26 @@ from __future__ import annotations
 
 import fnmatch
 import os
-import re
 import stat
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
-from stabcheck.io.safe_files import UnsafeFileError, read_head
+import yaml
+from yaml.nodes import MappingNode, ScalarNode
+
+from stabcheck.io import yaml12
+from stabcheck.io.safe_files import UnsafeFileError, read_regular_file
 
 SUFFIXES = (".yaml", ".yml")
 NOT_ENTERED = ("venv", "env", "node_modules", "__pycache__", "site-packages")
 CONFIG_NAMES = ("stabcheck.yaml",)
-HEAD_BYTES = 16_384
+MAX_CANDIDATE_BYTES = 1_000_000  # as large as an aircraft file may be
 STDIN = "-"
 SKIP_CONFIG = "configuration file (stabcheck.yaml), not an aircraft file"
 SKIP_NOT_AIRCRAFT = "not an aircraft file (no `stabcheck:` key)"
-
-# A top-level mapping key at column 0 (optionally quoted, after an optional `--- `), and the stabcheck key.
-_TOP_KEY = re.compile(r"^(?:---[ \t]+)?(?:\"[^\"\n]*\"|'[^'\n]*'|[^\s#\-?:{\[][^:\n]*?)[ \t]*:(?:[ \t]|$)", re.M)
-_STABCHECK_KEY = re.compile(r"^(?:---[ \t]+)?[\"']?stabcheck[\"']?[ \t]*:", re.M)
+KEY = "stabcheck"
+_STRING_TAG = "tag:yaml.org,2002:str"
+_MAP_TAG = "tag:yaml.org,2002:map"
 
 
 @dataclass(frozen=True, slots=True)
@@ -80,18 +85,75 @@ def is_candidate(name: str) -> bool:
     return name.lower().endswith(SUFFIXES)
 
 
-def skip_reason(head: bytes, name: str) -> str | None:
-    """Why a walked candidate is not an aircraft file, from its first bytes; None when it must be checked."""
+class NearMissError(ValueError):
+    """A top-level key that looks like a misspelt ``stabcheck``: the walk reports it instead of skipping."""
+
+
+def _edit_distance(a: str, b: str) -> int:
+    """Levenshtein distance (insertions, deletions, substitutions) between two short strings."""
+    previous = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        current = [i]
+        for j, cb in enumerate(b, 1):
+            current.append(min(previous[j] + 1, current[j - 1] + 1, previous[j - 1] + (ca != cb)))
+        previous = current
+    return previous[-1]
+
+
+def looks_like_key(word: str) -> bool:
+    """Whether ``word`` is ``stabcheck`` misspelt: another case, or at most two edits away."""
+    return word != KEY and _edit_distance(word.lower(), KEY) <= 2
+
+
+def _documents(text: str) -> list | None:
+    """The composed documents of ``text`` (nodes only, nothing constructed); None when it is not YAML."""
+    loader = yaml12.Loader(text)
     try:
-        text = head.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        if exc.start < len(head) - 4:  # not a multi-byte character cut by the head's end: check it, loudly
-            return None
-        text = head[: exc.start].decode("utf-8-sig")
-    if _STABCHECK_KEY.search(text):
+        documents = []
+        while loader.check_node():
+            documents.append(loader.get_node())
+        return documents
+    except yaml.YAMLError:
         return None
-    if not _TOP_KEY.search(text):
-        return None  # no top-level key seen: cannot tell, so it is checked
+    finally:
+        loader.dispose()
+
+
+def _keys_if_plain_mapping(node) -> list[str] | None:
+    """The top-level keys of a document that is a plain mapping of plain string keys; None otherwise."""
+    if not isinstance(node, MappingNode) or node.tag != _MAP_TAG:
+        return None
+    keys = []
+    for key, _value in node.value:
+        if not isinstance(key, ScalarNode) or key.tag != _STRING_TAG or key.value == "<<":
+            return None
+        keys.append(key.value)
+    return keys
+
+
+def skip_reason(data: bytes, name: str) -> str | None:
+    """Why a walked candidate is provably not an aircraft file; None when it must be checked.
+
+    Decided on the composed YAML, never on a text pattern: see the module's rules. Raises NearMissError
+    for a top-level key that looks like a misspelt ``stabcheck``.
+    """
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        return None
+    documents = _documents(text)
+    if not documents:
+        return None
+    for document in documents:
+        keys = _keys_if_plain_mapping(document)
+        if keys is None or KEY in keys:
+            return None
+        for key in keys:
+            if looks_like_key(key):
+                raise NearMissError(
+                    f"top-level key {key!r} looks like a misspelt `{KEY}`: an aircraft file starts with "
+                    f"`{KEY}: 1` (rename the key, or --exclude the file, if it is not an aircraft file)"
+                )
     return SKIP_CONFIG if name in CONFIG_NAMES else SKIP_NOT_AIRCRAFT
 
 
@@ -167,14 +229,18 @@ class _Walker:
             self.entries.append(WalkEntry(path, f"{kind}, not a regular file"))
             return
         try:
-            head = read_head(path, HEAD_BYTES)
+            data = read_regular_file(path, MAX_CANDIDATE_BYTES)
         except UnsafeFileError as exc:
             self.entries.append(WalkEntry(path, exc.reason))
             return
         except OSError as exc:
             self.entries.append(WalkEntry(path, f"cannot read the file: {exc.strerror or exc}"))
             return
-        reason = skip_reason(head, name)
+        try:
+            reason = skip_reason(data, name)
+        except NearMissError as exc:
+            self.entries.append(WalkEntry(path, str(exc)))
+            return
         if reason is None:
             self.entries.append(WalkEntry(path))
         else:

@@ -88,6 +88,8 @@ try:  # libyaml's parser, where PyYAML was built with it: about three times fast
 except ImportError:  # pragma: no cover - depends on how PyYAML was built
     _Loader = _PureLoader
 
+Loader = _Loader  # composes nodes with the core schema's tags and constructs nothing (the walk reads keys with it)
+
 
 @dataclass(frozen=True, slots=True)
 class Document:

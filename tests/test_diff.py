@@ -122,3 +122,81 @@ def test_names_with_control_characters_cannot_forge_lines(run_cli, tmp_path):
         assert result.exit_code == 1
         assert "\x1b" not in result.stdout
         assert not any(line.startswith("::stop-commands::") for line in result.stdout.splitlines())
+
+
+# --- diff gates what the check gates: grid points, P(pass), rules OLD never evaluated, conditions only NEW has ---
+
+NAVION = OLD.read_text()
+CLB_SWEEP = "    sweep:\n      coefficients.Clb: [-0.074, -0.01]\n"
+LATERAL = ("CYb", "Clb", "Cnb", "Clp", "Cnp", "Clr", "Cnr")
+
+
+def write(tmp_path, name: str, text: str):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def check_exit(run_cli, path) -> int:
+    return run_cli(path).exit_code
+
+
+def test_a_grid_point_that_passed_and_now_fails_is_a_regression(run_cli, tmp_path):
+    """Clr 0.06 -> 0.107 with Clb swept over [-0.074, -0.01]: the nominal (Clb -0.074) passes in both, the
+    point Clb = -0.01 passes in OLD and its spiral diverges in NEW (each file's own check says so)."""
+    old = write(tmp_path, "old.yaml", NAVION.replace("Clr: 0.107", "Clr: 0.06") + CLB_SWEEP)
+    new = write(tmp_path, "new.yaml", NAVION + CLB_SWEEP)
+    assert (check_exit(run_cli, old), check_exit(run_cli, new)) == (0, 1)
+    result = run_cli("diff", "--format", "json", old, new)
+    assert result.exit_code == 1, result.stdout
+    document = json.loads(result.stdout)
+    (condition,) = document["conditions"]
+    assert condition["changes"] == []  # the nominal's verdicts did not change
+    (change,) = [p for p in condition["points"] if p["regression"]]
+    assert change["values"] == {"coefficients.Clb": -0.01} and change["rule"] == "spiral-time-to-double"
+    assert (change["old"], change["new"]) == (True, False)
+    assert document["point_regressions"] == 1
+    table = run_cli("diff", old, new)
+    assert table.exit_code == 1 and "spiral-time-to-double: pass -> fail" in table.stdout
+    github = run_cli("diff", "--format", "github", old, new)
+    assert github.exit_code == 1 and github.stdout.startswith("::error")
+    assert run_cli("diff", new, old).exit_code == 0  # the other way round it is an improvement
+
+
+def test_a_probability_that_falls_below_the_minimum_is_a_regression(run_cli, tmp_path):
+    """Clb normal with σ = 80 % -> 100 %: P(spiral passes) 0.95 -> 0.9465 < 0.95 while the nominal passes."""
+    uncertainty = (
+        "    uncertainty:\n      samples: 2000\n      seed: 1\n"
+        "      coefficients.Clb: {relative: %s, distribution: normal}\n"
+    )
+    old = write(tmp_path, "old.yaml", NAVION + uncertainty % 0.8)
+    new = write(tmp_path, "new.yaml", NAVION + uncertainty % 1.0)
+    assert (check_exit(run_cli, old), check_exit(run_cli, new)) == (0, 1)
+    result = run_cli("diff", "--format", "json", old, new)
+    assert result.exit_code == 1
+    (condition,) = json.loads(result.stdout)["conditions"]
+    assert [(p["rule"], p["old"], p["new"]) for p in condition["points"]] == [("spiral-time-to-double", True, False)]
+
+
+def test_a_rule_that_fails_now_and_was_not_evaluated_before_is_a_new_failure(run_cli, tmp_path):
+    """OLD has no lateral derivatives (its lateral rules are not evaluated); NEW adds them with Clb = 0."""
+    lines = [line for line in NAVION.splitlines() if line.strip().split(":")[0] not in LATERAL]
+    old = write(tmp_path, "old.yaml", "\n".join(lines) + "\n")
+    assert check_exit(run_cli, old) == 0 and check_exit(run_cli, NEW) == 1
+    result = run_cli("diff", "--format", "json", old, NEW)
+    assert result.exit_code == 1
+    (condition,) = json.loads(result.stdout)["conditions"]
+    change = next(c for c in condition["changes"] if c["rule"] == "spiral-time-to-double")
+    assert (change["old"]["passed"], change["new"]["passed"], change["regression"]) == (None, False, True)
+    assert "was not evaluated" in run_cli("diff", "--format", "github", old, NEW).stdout
+
+
+def test_a_failing_condition_only_the_new_file_has_fails_the_diff(run_cli, tmp_path):
+    second = NEW.read_text().split("conditions:\n", 1)[1].replace("name: sea level 176 ft/s", "name: added")
+    new = write(tmp_path, "new.yaml", NAVION + second)
+    result = run_cli("diff", "--format", "json", OLD, new)
+    assert result.exit_code == 1, result.stdout
+    document = json.loads(result.stdout)
+    assert document["unmatched"]["new"] == ["added"]
+    assert {f["rule"] for f in document["new_failures"]} == {"spiral-time-to-double"}
+    assert "new failure: spiral-time-to-double" in run_cli("diff", OLD, new).stdout

@@ -4,8 +4,15 @@
 by name (the rest by position, said so), per mode the exact characteristics of both
 with Δωn, Δζ, ΔT, Δτ, ΔT2 (new − old), and the rules whose verdict or MIL-F-8785C
 Level changed. Renderers (table, json, github) only read a Diff. ``Diff.exit_code``:
-2 when a file could not be checked, 1 when a rule that passed in OLD fails in NEW,
+2 when a file could not be checked, 1 when NEW fails anything that did not fail in OLD,
 0 otherwise.
+
+``diff`` gates what the check gates. A regression is a rule that fails in NEW where it
+passed in OLD, or where OLD did not evaluate it at all (a new failure): for a single
+condition's rules; for every grid point of a swept or uncertain condition (points matched
+by their swept values), judged as the check judges it (the nominal check, P(pass) below
+the minimum probability, a failure the worst-case search found); and for every rule of a
+condition that only NEW has.
 """
 
 from __future__ import annotations
@@ -13,6 +20,7 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 
+from stabcheck.envelope.results import ALL_RULES
 from stabcheck.report.github import command
 from stabcheck.report.json_report import characteristics_dict, number
 from stabcheck.text_safety import json_safe, printable
@@ -29,6 +37,8 @@ QUANTITIES = (
     ("time_to_double", "time_to_double", "T2", "s"),
 )
 _WORD = {True: "pass", False: "fail", None: "not evaluated"}
+ANALYSIS = "analysis"  # the verdict name of a grid point that could not be analysed at all
+SHOWN_POINT_CHANGES = 20  # the table lists this many grid-point changes of a condition (JSON lists all)
 
 
 @dataclass(frozen=True, slots=True)
@@ -56,8 +66,28 @@ class VerdictChange:
 
     @property
     def regression(self) -> bool:
-        """Passed in OLD, fails in NEW: the change that fails ``stabcheck diff``."""
-        return self.old_passed is True and self.new_passed is False
+        """Fails in NEW, and passed or was not evaluated in OLD: the change that fails ``stabcheck diff``."""
+        return self.old_passed is not False and self.new_passed is False
+
+    @property
+    def improvement(self) -> bool:
+        return self.old_passed is False and self.new_passed is True
+
+
+@dataclass(frozen=True)
+class PointChange:
+    """A rule whose verdict at one grid point differs between the revisions (``point``: NEW's point name, or
+    OLD's when NEW lacks the point); passed True/False, None where that revision has no such point or rule."""
+
+    point: str
+    values: dict
+    rule: str
+    old_passed: bool | None
+    new_passed: bool | None
+
+    @property
+    def regression(self) -> bool:
+        return self.old_passed is not False and self.new_passed is False
 
     @property
     def improvement(self) -> bool:
@@ -76,6 +106,17 @@ class ConditionDiff:
     old_level: int | None
     new_level: int | None
     line: int | None
+    points: tuple = ()
+
+
+@dataclass(frozen=True)
+class NewFailure:
+    """A rule that fails in a condition only NEW has (``point`` the grid point's name, or None)."""
+
+    condition: str
+    rule: str
+    point: str | None
+    line: int | None
 
 
 @dataclass(frozen=True, slots=True)
@@ -89,6 +130,7 @@ class Diff:
     unmatched_old: tuple = ()
     unmatched_new: tuple = ()
     errors: tuple = ()
+    new_failures: tuple = ()
 
     @property
     def regressions(self) -> list[tuple[ConditionDiff, VerdictChange]]:
@@ -99,8 +141,21 @@ class Diff:
         return [(c, v) for c in self.conditions for v in c.changes if v.improvement]
 
     @property
+    def point_regressions(self) -> list[tuple[ConditionDiff, PointChange]]:
+        return [(c, v) for c in self.conditions for v in c.points if v.regression]
+
+    @property
+    def point_improvements(self) -> list[tuple[ConditionDiff, PointChange]]:
+        return [(c, v) for c in self.conditions for v in c.points if v.improvement]
+
+    @property
+    def failing(self) -> int:
+        """How many verdicts fail in NEW that did not fail in OLD (rules, grid-point rules, new conditions)."""
+        return len(self.regressions) + len(self.point_regressions) + len(self.new_failures)
+
+    @property
     def exit_code(self) -> int:
-        return 2 if self.errors else (1 if self.regressions else 0)
+        return 2 if self.errors else (1 if self.failing else 0)
 
 
 def _delta(old, new, attribute: str) -> float | None:
@@ -132,6 +187,53 @@ def _changes(old, new) -> tuple:
     return tuple(out)
 
 
+def _point_verdicts(point) -> dict[str, bool]:
+    """rule -> passed at one grid point, as the check judges it (its nominal check, P(pass) against the minimum
+    probability, the worst case); ``ANALYSIS`` False for a point that could not be analysed."""
+    failed = point.failed_rules
+    rules = [c.rule for c in point.checks if c.passed is not None]
+    rules += [r for r in point.probability if r != ALL_RULES] + list(point.worst)
+    verdicts = {rule: rule not in failed for rule in dict.fromkeys(rules)}
+    verdicts.update(dict.fromkeys(failed, False))
+    if point.problem is not None:
+        verdicts[ANALYSIS] = False
+    return verdicts
+
+
+def _grid(result) -> dict:
+    """(swept values) -> (point name, values, verdicts) of every grid point of a condition; {} for a single one."""
+    if result.envelope is None:
+        return {}
+    grid = {}
+    for point in result.envelope.points:
+        key = tuple(sorted((str(k), v) for k, v in point.values.items()))
+        grid[key] = (point.name, dict(point.values), _point_verdicts(point))
+    return grid
+
+
+def _point_changes(old, new) -> tuple:
+    before, after = _grid(old), _grid(new)
+    out = []
+    for key in [*after, *(k for k in before if k not in after)]:
+        name, values, verdicts_new = after.get(key) or before[key]
+        verdicts_old = before[key][2] if key in before else {}
+        verdicts_new = verdicts_new if key in after else {}
+        for rule in dict.fromkeys([*verdicts_old, *verdicts_new]):
+            a, b = verdicts_old.get(rule), verdicts_new.get(rule)
+            if a != b:
+                out.append(PointChange(name, values, rule, a, b))
+    return tuple(out)
+
+
+def _new_failures(condition) -> list[NewFailure]:
+    """The failing verdicts of a condition that only NEW has: each is a rule OLD never evaluated."""
+    line = condition.analysis.condition.line
+    out = [NewFailure(condition.name, c.rule, None, line) for c in condition.checks if c.passed is False]
+    for _key, (name, _values, verdicts) in _grid(condition).items():
+        out += [NewFailure(condition.name, rule, name, line) for rule, ok in verdicts.items() if not ok]
+    return out
+
+
 def _pairs(old: tuple, new: tuple) -> tuple[list, list, list]:
     """(old, new, "name" | "position") pairs: equal names first, then the rest in order; and the leftovers."""
     new_names = [c.name for c in new]
@@ -156,11 +258,28 @@ def compare(old, new, profile: str = "notes") -> Diff:
         return Diff(old.path, new.path, profile, errors=errors)
     pairs, left_old, left_new = _pairs(old.conditions, new.conditions)
     conditions = tuple(
-        ConditionDiff(a.name, b.name, how, _modes(a, b), _changes(a, b), a.level, b.level, b.analysis.condition.line)
+        ConditionDiff(
+            a.name,
+            b.name,
+            how,
+            _modes(a, b),
+            _changes(a, b),
+            a.level,
+            b.level,
+            b.analysis.condition.line,
+            _point_changes(a, b),
+        )
         for a, b, how in pairs
     )
+    new_failures = tuple(f for c in left_new for f in _new_failures(c))
     return Diff(
-        old.path, new.path, profile, conditions, tuple(c.name for c in left_old), tuple(c.name for c in left_new)
+        old.path,
+        new.path,
+        profile,
+        conditions,
+        tuple(c.name for c in left_old),
+        tuple(c.name for c in left_new),
+        new_failures=new_failures,
     )
 
 
@@ -218,21 +337,46 @@ def _render_table(diff: Diff) -> str:
                 lines.append(f"    new: {v.new_message or '—'}")
         else:
             lines.append("no verdict changed")
+        lines += _point_lines(c)
     for name in diff.unmatched_old:
         lines.append(f"only in {diff.old_path}: condition {name!r}")
     for name in diff.unmatched_new:
         lines.append(f"only in {diff.new_path}: condition {name!r}")
+    for f in diff.new_failures:
+        where = f"condition {f.condition!r}" + ("" if f.point is None else f" point {f.point!r}")
+        lines.append(f"  new failure: {f.rule} fails at {where}")
     lines += ["", _summary(diff)]
     return "\n".join(lines) + "\n"
+
+
+def _point_lines(c: ConditionDiff) -> list[str]:
+    if not c.points:
+        return []
+    regressions = sum(v.regression for v in c.points)
+    lines = [f"grid points whose verdicts changed: {len(c.points)} ({regressions} now failing)"]
+    ordered = sorted(c.points, key=lambda v: not v.regression)  # failures first, grid order kept within each
+    for v in ordered[:SHOWN_POINT_CHANGES]:
+        lines.append(f"  {v.point!r} {v.rule}: {_WORD[v.old_passed]} -> {_WORD[v.new_passed]}")
+    if len(ordered) > SHOWN_POINT_CHANGES:
+        lines.append(f"  … {len(ordered) - SHOWN_POINT_CHANGES} more (every change in --format json)")
+    return lines
 
 
 def _summary(diff: Diff) -> str:
     if diff.errors:
         return f"stabcheck diff: {len(diff.errors)} file(s) could not be checked"
-    return (
+    text = (
         f"stabcheck diff: {len(diff.conditions)} condition(s), {len(diff.regressions)} rule(s) pass -> fail, "
         f"{len(diff.improvements)} fail -> pass"
     )
+    if any(c.points for c in diff.conditions):
+        text += (
+            f"; grid points: {len(diff.point_regressions)} verdict(s) now failing, "
+            f"{len(diff.point_improvements)} now passing"
+        )
+    if diff.new_failures:
+        text += f"; {len(diff.new_failures)} failure(s) in conditions only the new file has"
+    return text
 
 
 def as_dict(diff: Diff) -> dict:
@@ -257,6 +401,18 @@ def as_dict(diff: Diff) -> dict:
             }
             for v in c.changes
         ]
+        points = [
+            {
+                "point": v.point,
+                "values": v.values,
+                "rule": v.rule,
+                "old": v.old_passed,
+                "new": v.new_passed,
+                "regression": v.regression,
+                "improvement": v.improvement,
+            }
+            for v in c.points
+        ]
         conditions.append(
             {
                 "old": c.old_name,
@@ -266,6 +422,7 @@ def as_dict(diff: Diff) -> dict:
                 "level": {"old": c.old_level, "new": c.new_level},
                 "modes": modes,
                 "changes": changes,
+                "points": points,
             }
         )
     return {
@@ -276,8 +433,12 @@ def as_dict(diff: Diff) -> dict:
         "errors": [{"path": p, "message": t} for p, t in diff.errors],
         "conditions": conditions,
         "unmatched": {"old": list(diff.unmatched_old), "new": list(diff.unmatched_new)},
+        "new_failures": [
+            {"condition": f.condition, "rule": f.rule, "point": f.point, "line": f.line} for f in diff.new_failures
+        ],
         "regressions": len(diff.regressions),
         "improvements": len(diff.improvements),
+        "point_regressions": len(diff.point_regressions),
         "exit_code": diff.exit_code,
     }
 
@@ -291,8 +452,17 @@ def render_github(diff: Diff) -> str:
     that went from fail to pass, ``::error`` for a file that could not be checked; then a summary line."""
     lines = [command("error", text, path, title="stabcheck diff: input error") for path, text in diff.errors]
     for c, v in diff.regressions:
-        message = f"{c.new_name}: {v.rule} passed in {diff.old_path}, fails now: {v.new_message}"  # command escapes
+        before = "passed" if v.old_passed else "was not evaluated"
+        message = f"{c.new_name}: {v.rule} {before} in {diff.old_path}, fails now: {v.new_message}"  # command escapes
         lines.append(command("error", message, diff.new_path, c.line, title=f"stabcheck diff {v.rule}"))
+    for c, p in diff.point_regressions:
+        before = "passed" if p.old_passed else "was not evaluated"
+        message = f"{c.new_name}: {p.rule} {before} at {p.point} in {diff.old_path}, fails there now"
+        lines.append(command("error", message, diff.new_path, c.line, title=f"stabcheck diff {p.rule}"))
+    for f in diff.new_failures:
+        where = f.condition if f.point is None else f.point
+        message = f"{where}: {f.rule} fails (the condition is not in {diff.old_path})"
+        lines.append(command("error", message, diff.new_path, f.line, title=f"stabcheck diff {f.rule}"))
     for c, v in diff.improvements:
         message = f"{c.new_name}: {v.rule} failed in {diff.old_path}, passes now: {v.new_message}"
         lines.append(command("notice", message, diff.new_path, c.line, title=f"stabcheck diff {v.rule}"))

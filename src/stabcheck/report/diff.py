@@ -74,7 +74,7 @@ class VerdictChange:
         return self.old_passed is False and self.new_passed is True
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class PointChange:
     """A rule whose verdict at one grid point differs between the revisions (``point``: NEW's point name, or
     OLD's when NEW lacks the point); passed True/False, None where that revision has no such point or rule."""
@@ -109,7 +109,7 @@ class ConditionDiff:
     points: tuple = ()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class NewFailure:
     """A rule that fails in a condition only NEW has (``point`` the grid point's name, or None)."""
 

@@ -16,9 +16,9 @@ import numpy as np
 
 from stabcheck.envelope.grid import point_name
 from stabcheck.io.aircraft_file import InputError
-from stabcheck.io.conditions import derivatives_row, resolve, row
+from stabcheck.io.conditions import flight_condition, resolve
 from stabcheck.io.problems import Problem
-from stabcheck.model import FlightCondition, Mass
+from stabcheck.model import FlightCondition
 from stabcheck.physics.stack import KEYS, ConditionStack
 from stabcheck.vocabulary import MOTIONS
 
@@ -62,24 +62,13 @@ def point_condition(condition, names, values, filename: str = "<text>") -> Fligh
     resolved = _resolved(condition, names, [values])
     if resolved.problems:
         raise InputError(filename, [Problem(message, path) for path, message in resolved.problems[0]])
-    one = row(resolved)
-    return FlightCondition(
+    return flight_condition(
+        resolved,
         name=point_name(condition.name, names, values),
-        V=one["V"],
-        rho=one["rho"],
-        g=one["g"],
-        CL=one["CL"],
-        alpha0=one["alpha0"],
-        gamma0=one["gamma0"],
         axes=condition.axes,
-        mass=Mass(one["m"], one["A"], one["B"], one["C"], one["E"]),
         reference=condition.reference,
-        longitudinal=derivatives_row(resolved.longitudinal),
-        lateral=derivatives_row(resolved.lateral),
         line=condition.line,
-        CL_given=resolved.CL_given,
         category=condition.category,
-        CLa=one["CLa"],
         avl=condition.avl,
         marks=condition.marks,
     )

@@ -16,7 +16,7 @@ from stabcheck.io.problems import Checker, Problem, describe
 from stabcheck.io.safe_files import UnsafeFileError, read_regular_file
 from stabcheck.io.validity import check_inertia, check_needed, written_marks
 from stabcheck.io.yaml12 import YamlError, load
-from stabcheck.model import Aircraft, FlightCondition, Mass, Reference
+from stabcheck.model import Aircraft, Reference
 from stabcheck.vocabulary import (
     AXES,
     BLOCKS,
@@ -244,23 +244,13 @@ def _condition(check: Checker, item, index: int, units: str, ref: dict, base_mas
     values["paths"]["altitude"] = values["paths"]["rho"]
     warnings = plausibility.condition_warnings(path, units, values, block, written, check.document.mark)
     warnings += avl_links.file_warnings(st, layers, path)
-    return FlightCondition(
+    return conditions.flight_condition(
+        resolved,
         name=air["name"],
-        V=one["V"],
-        rho=one["rho"],
-        g=one["g"],
-        CL=one["CL"],
-        alpha0=one["alpha0"],
-        gamma0=one["gamma0"],
         axes=air["axes"],
-        mass=Mass(one["m"], one["A"], one["B"], one["C"], one["E"]),
         reference=Reference(ref["S"], ref.get("c"), ref.get("b")),
-        longitudinal=conditions.derivatives_row(resolved.longitudinal),
-        lateral=conditions.derivatives_row(resolved.lateral),
         line=check.document.mark(path)[0],
-        CL_given=resolved.CL_given,
         category=category,
-        CLa=one["CLa"],
         envelope=envelope,
         avl=None if st is None else avl_links.summary_of(st, layers),
         warnings=warnings,

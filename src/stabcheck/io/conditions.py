@@ -27,6 +27,7 @@ import numpy as np
 
 from stabcheck.io import atmosphere, forms, validity
 from stabcheck.io.problems import number_problem
+from stabcheck.model import FlightCondition, Mass
 from stabcheck.vocabulary import COEFFICIENTS
 
 GRAVITY = {"SI": 9.80665, "imperial": 32.174}  # standard gravity [m/s^2] and [ft/s^2]
@@ -88,6 +89,27 @@ def row(resolved: Resolved, i: int = 0) -> dict:
 def derivatives_row(derivatives: dict | None, i: int = 0) -> dict | None:
     """One motion's dimensional derivatives at row i as Python floats (None for a motion not given)."""
     return None if derivatives is None else {k: float(v[i]) for k, v in derivatives.items()}
+
+
+def flight_condition(resolved: Resolved, i: int = 0, **identity) -> FlightCondition:
+    """Row i of ``resolved`` as a model.FlightCondition: its numbers from the row, and ``identity`` (name, axes,
+    reference, line, category, marks, and where they apply envelope, avl, warnings) from the condition as
+    written. The loader's condition and an envelope's point are both made here."""
+    one = row(resolved, i)
+    return FlightCondition(
+        V=one["V"],
+        rho=one["rho"],
+        g=one["g"],
+        CL=one["CL"],
+        alpha0=one["alpha0"],
+        gamma0=one["gamma0"],
+        mass=Mass(one["m"], one["A"], one["B"], one["C"], one["E"]),
+        longitudinal=derivatives_row(resolved.longitudinal, i),
+        lateral=derivatives_row(resolved.lateral, i),
+        CL_given=resolved.CL_given,
+        CLa=one["CLa"],
+        **identity,
+    )
 
 
 def level_cl(m, g, gamma0, rho, V, S):

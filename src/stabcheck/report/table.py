@@ -227,46 +227,55 @@ def render(
             continue
         console.print(Text(printable(f"{result.aircraft.name} — {result.path}"), style="bold"))
         for cond in result.conditions:
-            analysis = cond.analysis
-            c = analysis.condition
-            flight = f"V {shown(c.V, '.4g')}, ρ {shown(c.rho, '.4g')}, CL {shown(c.CL, '.3g')}"
-            head = f"{printable(c.name)}: {flight}, {c.axes} axes"
-            console.print(Text(head, style="bold cyan"))
-            console.print(modes_table(analysis), crop=False)  # too narrow even wrapped: the line runs on, never cut
-            for note in footnotes(analysis):
-                console.print(Text(note, style="dim"))
-            for motion in (analysis.longitudinal, analysis.lateral):
-                if motion is not None and motion.note:
-                    console.print(Text(printable(f"unidentified: {motion.note}"), style="yellow"))
-            for name in _mode_names(analysis):
-                mode = analysis.modes.get(name)
-                if mode is not None and mode.ambiguous:
-                    console.print(Text(printable(f"ambiguous: {mode.note}"), style="yellow"))
-            if show_shapes:
-                for motion in ("longitudinal", "lateral"):
-                    shapes = shapes_table(analysis, motion)
-                    if shapes is not None:
-                        console.print(shapes)
-            if show_nondimensional:
-                console.print(nondimensional_table(analysis))
-            console.print(checks_table(cond.checks))
-            for warning in analysis.warnings:
-                console.print(Text(printable(f"warning: {warning}"), style="yellow"))
-            failed = len(cond.failed)
-            skipped = sum(1 for ch in cond.checks if ch.passed is None)
-            passed = len(cond.checks) - failed - skipped
-            line = f"{printable(c.name)}: {passed} passed, {failed} failed"
-            line += f", {skipped} not evaluated" if skipped else ""
-            level = cond.level
-            if level is not None:
-                line += "; worse than Level 3" if level > 3 else f"; Level {level}"
-            console.print(Text(line, style="green" if not failed else "bold red"))
-            if getattr(cond, "envelope", None) is not None:
-                from stabcheck.report import points_table
-
-                points_table.render(cond, console)
+            _render_condition(cond, console, show_nondimensional, show_shapes)
             console.print()
     console.print(Text(summary(results, excluded), style="bold"))
+
+
+def _render_condition(cond, console: Console, show_nondimensional: bool, show_shapes: bool) -> None:
+    """One condition: its flight data, modes, notes, checks, warnings, summary line and grid points."""
+    analysis = cond.analysis
+    c = analysis.condition
+    flight = f"V {shown(c.V, '.4g')}, ρ {shown(c.rho, '.4g')}, CL {shown(c.CL, '.3g')}"
+    console.print(Text(f"{printable(c.name)}: {flight}, {c.axes} axes", style="bold cyan"))
+    console.print(modes_table(analysis), crop=False)  # too narrow even wrapped: the line runs on, never cut
+    for note in footnotes(analysis):
+        console.print(Text(note, style="dim"))
+    for motion in (analysis.longitudinal, analysis.lateral):
+        if motion is not None and motion.note:
+            console.print(Text(printable(f"unidentified: {motion.note}"), style="yellow"))
+    for name in _mode_names(analysis):
+        mode = analysis.modes.get(name)
+        if mode is not None and mode.ambiguous:
+            console.print(Text(printable(f"ambiguous: {mode.note}"), style="yellow"))
+    if show_shapes:
+        for motion_name in ("longitudinal", "lateral"):
+            shapes = shapes_table(analysis, motion_name)
+            if shapes is not None:
+                console.print(shapes)
+    if show_nondimensional:
+        console.print(nondimensional_table(analysis))
+    console.print(checks_table(cond.checks))
+    for warning in analysis.warnings:
+        console.print(Text(printable(f"warning: {warning}"), style="yellow"))
+    console.print(Text(_condition_line(cond), style="green" if not cond.failed else "bold red"))
+    if getattr(cond, "envelope", None) is not None:
+        from stabcheck.report import points_table
+
+        points_table.render(cond, console)
+
+
+def _condition_line(cond) -> str:
+    """``NAME: 7 passed, 1 failed[, 1 not evaluated][; Level 2]``."""
+    failed = len(cond.failed)
+    skipped = sum(1 for ch in cond.checks if ch.passed is None)
+    passed = len(cond.checks) - failed - skipped
+    line = f"{printable(cond.analysis.condition.name)}: {passed} passed, {failed} failed"
+    line += f", {skipped} not evaluated" if skipped else ""
+    level = cond.level
+    if level is not None:
+        line += "; worse than Level 3" if level > 3 else f"; Level {level}"
+    return line
 
 
 def summary(results, excluded: int = 0) -> str:

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from stabcheck import config, vocabulary
-from stabcheck.rules import REGISTRY
+from stabcheck.rules import RULES
 
 NAVION = Path(__file__).parent / "data" / "reference" / "navion-nelson.yaml"
 
@@ -30,7 +30,7 @@ def rules_in(result) -> dict:
 
 def test_defaults_cover_every_registered_rule_and_the_notes_limits():
     data = config.defaults()
-    assert set(data["rules"]) == set(REGISTRY)
+    assert set(data["rules"]) == {rule.id for rule in RULES}  # the safety check is not configurable
     assert tuple(data["profiles"]) == vocabulary.PROFILES
     # The notes' limits of SPEC section 3 live in the data file only.
     limits = {rule_id: data["rules"][rule_id]["limit"] for rule_id in data["profiles"]["notes"]}

@@ -103,6 +103,8 @@ def unsafe(analysis, checks) -> list:
         if result is None:
             continue
         mine = [c for c in checks if MOTION_OF.get(c.mode) == motion]
+        if any(c.rule == "safety" and c.passed is False and f"({motion})" in c.message for c in checks):
+            continue  # the safety check fails for a root of this motion (rules/safety.py)
         spiral = set(analysis.modes.get("spiral").indices) if "spiral" in analysis.modes else set()
         divergent = [i for i, z in enumerate(result.roots) if z.real > 0 and not (motion == "lateral" and i in spiral)]
         if divergent and mine and all(c.passed is not False for c in mine):

@@ -25,7 +25,7 @@ from stabcheck.envelope.grid import point_name
 from stabcheck.envelope.results import PointMode, PointResult
 from stabcheck.physics import identification as codes
 from stabcheck.physics.stack import characteristics_of
-from stabcheck.rules import checks_of
+from stabcheck.rules import checks_of, reported
 from stabcheck.rules.base import FAIL, NOT_EVALUATED
 from stabcheck.vocabulary import EXTRA_MODE_NAMES, MODES_OF, MOTIONS, WORSE_THAN_3
 
@@ -83,7 +83,7 @@ class GridColumns:
             for k in sorted({*sa.errors, *sa.non_finite}):
                 self.row[index[k]] = -1
                 self.problems[int(index[k])] = analysis_failure(sa, k)
-            self.checks = checked.verdicts
+            self.checks = reported(checked.verdicts)
             self._tables = _mode_tables(sa)
             self._again = (sa.stack, checked.config, checked.grading)
         self.ok = self.row >= 0  # points with modes and checks

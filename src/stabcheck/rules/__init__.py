@@ -15,8 +15,8 @@ To add a rule: declare it (in rules/notes.py, or a module of its own listed in
 from __future__ import annotations
 
 from stabcheck import config as _config
-from stabcheck.rules import notes
-from stabcheck.rules.base import Check, Rule
+from stabcheck.rules import notes, safety
+from stabcheck.rules.base import FAIL, Check, Rule
 from stabcheck.rules.mil import (
     dutch_roll,
     phugoid,
@@ -27,7 +27,6 @@ from stabcheck.rules.mil import (
 )
 from stabcheck.rules.mil import spiral as mil_spiral
 from stabcheck.rules.mil.levels import Grading, GradingStack
-from stabcheck.rules.safety import enforce_safety
 
 RULES: tuple[Rule, ...] = (
     *notes.RULES,
@@ -39,24 +38,36 @@ RULES: tuple[Rule, ...] = (
     mil_spiral.RULE,
     roll_spiral.RULE,
 )
-REGISTRY: dict[str, Rule] = {rule.id: rule for rule in RULES}
+# The rules a configuration chooses (RULES), and the safety check (rules/safety.py), which every run adds.
+REGISTRY: dict[str, Rule] = {rule.id: rule for rule in (*RULES, safety.RULE)}
 
-__all__ = ["REGISTRY", "RULES", "Check", "Grading", "GradingStack", "Rule", "evaluate_rules", "needs"]
+__all__ = ["REGISTRY", "RULES", "Check", "Grading", "GradingStack", "Rule", "evaluate_rules", "needs", "reported"]
 
 
 def evaluate_rules(inputs, config: _config.Config, grading: GradingStack) -> list:
     """Every rule of ``config`` on N conditions (rules.inputs.RuleInputs), then the safety post-check of
-    docs/physics.md §1.6 (rules/safety.py): one rules.base.Verdicts per rule, in the configuration's order."""
+    docs/physics.md §1.6 (rules/safety.py): one rules.base.Verdicts per rule, in the configuration's order,
+    and last the safety check's, whatever the configuration enables."""
     verdicts = [
         REGISTRY[rule_id].evaluate_stack(inputs, REGISTRY[rule_id], options, grading)
         for rule_id, options in config.rules.items()
     ]
-    return enforce_safety(inputs, verdicts)
+    return safety.enforce_safety(inputs, verdicts)
 
 
 def checks_of(verdicts: list, i: int, analysis, config: _config.Config, grading: Grading) -> list[Check]:
-    """The Check views of row ``i`` (messages written now); ``analysis`` is the row's ConditionAnalysis."""
-    return [v.check(i, analysis, options, grading) for v, options in zip(verdicts, config.rules.values(), strict=True)]
+    """The Check views of row ``i`` (messages written now); ``analysis`` is the row's ConditionAnalysis. The
+    safety check is reported where it fails only."""
+    return [
+        v.check(i, analysis, config.rules.get(v.rule_id, {}), grading)
+        for v in verdicts
+        if v.rule_id != safety.RULE.id or v.passed[i] == FAIL
+    ]
+
+
+def reported(verdicts: list) -> list:
+    """The verdicts a report of these rows shows: every rule's, and the safety check's where it fails at a row."""
+    return [v for v in verdicts if v.rule_id != safety.RULE.id or (v.passed == FAIL).any()]
 
 
 def needs(rule_ids) -> set:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from stabcheck.rules.base import FAIL, PASS
+from stabcheck.rules.base import FAIL, PASS, Rule, Verdicts
 from stabcheck.vocabulary import (
     ALL_MODE_NAMES,
     DUTCH_ROLL,
@@ -56,6 +56,11 @@ def _root_text(z: complex) -> str:
     return f"{z.real:.4g}" if z.imag == 0 else f"{z.real:.4g}{z.imag:+.4g}j"
 
 
+def _pair_text(z: complex) -> str:
+    """A real root, or a complex pair by its upper member: ``0.138±0.488j``."""
+    return f"{z.real:.4g}" if z.imag == 0 else f"{z.real:.4g}±{abs(z.imag):.4g}j"
+
+
 def _fail(v, rows: np.ndarray, value: np.ndarray, why) -> None:
     """Fail rows of one rule's verdicts with the divergent root's Re(lambda) as value; the message gains ``why``."""
     if not rows.any():
@@ -69,17 +74,107 @@ def _fail(v, rows: np.ndarray, value: np.ndarray, why) -> None:
     v.suffixes.append((rows, why))
 
 
-class RootWhy:
-    """Why a divergent root failed a rule: its value and owner per row (picklable, written on demand)."""
+def uncovered_roots(inputs, verdicts) -> dict:
+    """Per motion, (N, roots) bool: the root has Re(lambda) > 0 and no failing check of a mode that holds it
+    (COVERING; an unidentified root: any failing check of its motion) and no passing time-to-double rule that
+    judged it (TIME_TO_DOUBLE_RULES) covers it."""
+    names = (*ALL_MODE_NAMES, None)  # owner index -1 is the last: unidentified
+    n = inputs.n
+    failed = np.stack([v.passed == FAIL for v in verdicts], 1) if verdicts else np.zeros((n, 0), bool)
+    passed = np.stack([v.passed == PASS for v in verdicts], 1) if verdicts else np.zeros((n, 0), bool)
+    out = {}
+    for motion in MOTIONS:
+        present = inputs.motion[motion]
+        roots, owner = inputs.roots[motion], inputs.owner[motion]
+        out[motion] = np.zeros(roots.shape, bool)
+        if not present.any():
+            continue
+        # per owner: which rules' failures cover it, which rules' passes allow it
+        cover = np.array(
+            [
+                [
+                    v.rule.mode in COVERING.get(name or "", ())
+                    or (name is None and MOTION_OF.get(v.rule.mode or "") == motion)
+                    for v in verdicts
+                ]
+                for name in names
+            ],
+            dtype=bool,
+        ).reshape(len(names), len(verdicts))
+        allow = np.array(
+            [
+                [v.rule.id in TIME_TO_DOUBLE_RULES.get(name or "", ()) and v.rule.mode == name for v in verdicts]
+                for name in names
+            ],
+            dtype=bool,
+        ).reshape(len(names), len(verdicts))
+        for k in range(roots.shape[1]):
+            with np.errstate(invalid="ignore"):
+                divergent = present & (roots[:, k].real > 0)
+            if not divergent.any():
+                continue
+            who = owner[:, k]  # -1 indexes the last row: unidentified
+            covered = (failed & cover[who]).any(axis=1) | (passed & allow[who]).any(axis=1)
+            out[motion][:, k] = divergent & ~covered
+    return out
 
-    def __init__(self, roots: np.ndarray, owner: np.ndarray):
-        self.roots, self.owner = roots, owner
 
-    def text(self, i: int) -> str:
-        z = complex(self.roots[i])
-        name = int(self.owner[i])
-        label = "an unidentified root" if name < 0 else f"the {LABEL[ALL_MODE_NAMES[name]]}"
-        return f"root λ = {_root_text(z)} 1/s of {label} is divergent (Re λ > 0) and no failing rule covers it"
+def evaluate_stack(inputs, rule: Rule, options: dict, grading, verdicts=()) -> Verdicts:
+    """The safety check on N conditions, given every other rule's ``verdicts``: it fails where a root with
+    Re(lambda) > 0 is left uncovered (uncovered_roots), with the largest such Re(lambda) as value and its
+    negative as margin (docs/rules.md §6); it passes on every other analysed row."""
+    v = Verdicts.empty(rule, inputs.n)
+    uncovered = uncovered_roots(inputs, list(verdicts))
+    analysed = np.zeros(inputs.n, bool)
+    worst = np.full(inputs.n, -np.inf)
+    for motion in MOTIONS:
+        analysed |= inputs.motion[motion]
+        with np.errstate(invalid="ignore"):
+            sigma = np.where(uncovered[motion], inputs.roots[motion].real, -np.inf)
+        worst = np.maximum(worst, sigma.max(axis=1, initial=-np.inf))
+        v.extra[motion] = (uncovered[motion], inputs.roots[motion], inputs.owner[motion])
+    failing = worst > 0
+    v.set(analysed, passed=PASS, limit=0.0, case=0)
+    v.set(failing, passed=FAIL, value=worst, margin=-worst, margin_unit="1/s")
+    return v
+
+
+def _message(v: Verdicts, i: int, analysis, options: dict, grading) -> str:
+    """Every uncovered divergent root of row ``i``: its value, motion, mode and the rules that judge it."""
+    if v.passed[i] != FAIL:
+        return "every root with Re λ > 0 is judged by a rule of the configuration"
+    parts = []
+    for motion in MOTIONS:
+        uncovered, roots, owner = v.extra[motion]
+        for k in np.flatnonzero(uncovered[i]).tolist():
+            z = complex(roots[i, k])
+            if z.imag < 0:
+                continue  # a complex pair is named once, by its upper root
+            name = int(owner[i, k])
+            if name < 0:
+                parts.append(
+                    f"unidentified root λ = {_pair_text(z)} 1/s ({motion}) is divergent (Re λ > 0) "
+                    f"and no enabled rule of the {motion} motion fails"
+                )
+                continue
+            mode = ALL_MODE_NAMES[name]
+            judges = " or ".join(STABILITY_RULES.get(mode, ()))
+            parts.append(
+                f"root λ = {_pair_text(z)} 1/s of the {LABEL[mode]} ({motion}) is divergent (Re λ > 0) "
+                f"and no enabled rule fails or allows it (judged by {judges})"
+            )
+    return "; ".join(parts)
+
+
+RULE = Rule(
+    "safety",
+    None,
+    "1/s",
+    "docs/physics.md §1.6",
+    "every root with Re λ > 0 is failed or allowed by a rule that judges it (never disabled)",
+    evaluate_stack,
+    _message,
+)
 
 
 class DirectionalWhy:
@@ -96,70 +191,20 @@ class DirectionalWhy:
 
 
 def enforce_safety(inputs, verdicts: list) -> list:
-    """The safety property of docs/physics.md §1.6 on the verdicts of N conditions (changed in place, and returned).
+    """The safety property of docs/physics.md §1.6 on the verdicts of N conditions: ``verdicts`` (the
+    directional part changed in place) and the safety check (RULE) appended.
 
     Each root with Re(lambda) > 0 must be covered by a failing check of a mode that
     holds it (a divergent third oscillatory pair by the phugoid or short-period
     checks, a roll-spiral pair by the roll, spiral or roll-spiral checks, an
-    unidentified root by any failing check of its motion). When none covers it,
-    the stability rule of its mode (or the first check of its motion) fails with
-    the root in the message. The exception: a divergence that a passing
-    time-to-double rule has judged and allowed (the spiral, docs/physics.md §1.6; the
-    MIL-F-8785C phugoid at Level 3). Also, a directionally unstable aircraft
-    (stability-axis Nv < 0 with a divergent lateral root) never passes the
-    Dutch-roll divergence rules.
+    unidentified root by any failing check of its motion), or allowed by a passing
+    time-to-double rule that judged it (the spiral, docs/physics.md §1.6; the
+    MIL-F-8785C phugoid at Level 3). Where a root is neither, the safety check
+    fails, naming it; whatever rules a configuration enables. Also, a directionally
+    unstable aircraft (stability-axis Nv < 0 with a divergent lateral root) never
+    passes the Dutch-roll divergence rules.
     """
-    names = (*ALL_MODE_NAMES, None)  # owner index -1 is the last: unidentified
-    for motion in MOTIONS:
-        present = inputs.motion[motion]
-        if not present.any():
-            continue
-        of_motion = [k for k, v in enumerate(verdicts) if MOTION_OF.get(v.rule.mode or "") == motion]
-        if not of_motion:
-            continue
-        roots, owner = inputs.roots[motion], inputs.owner[motion]
-        # per owner: which rules' failures cover it, which rules' passes allow it, and the rule to fail
-        cover = np.array(
-            [
-                [
-                    v.rule.mode in COVERING.get(name or "", ()) or (name is None and k in of_motion)
-                    for k, v in enumerate(verdicts)
-                ]
-                for name in names
-            ],
-            dtype=bool,
-        )
-        allow = np.array(
-            [
-                [v.rule.id in TIME_TO_DOUBLE_RULES.get(name or "", ()) and v.rule.mode == name for v in verdicts]
-                for name in names
-            ],
-            dtype=bool,
-        )
-        chosen_rules = []
-        for name in names:
-            wanted = STABILITY_RULES.get(name or "", ())
-            chosen = [k for k in of_motion if verdicts[k].rule.id in wanted] or of_motion[:1]
-            chosen_rules.append(chosen[0])
-        target = np.array(chosen_rules)
-        failed = passed = None  # the verdicts as (N, rules) tables, built again after a check is made to fail
-        for k in range(roots.shape[1]):
-            with np.errstate(invalid="ignore"):
-                divergent = present & (roots[:, k].real > 0)
-            if not divergent.any():
-                continue
-            who = owner[:, k]  # -1 indexes the last row: unidentified
-            if failed is None or passed is None:
-                failed = np.stack([v.passed == FAIL for v in verdicts], 1)
-                passed = np.stack([v.passed == PASS for v in verdicts], 1)
-            covered = (failed & cover[who]).any(axis=1) | (passed & allow[who]).any(axis=1)
-            need = divergent & ~covered
-            if not need.any():
-                continue
-            value = roots[:, k].real
-            for j in np.unique(target[who[need]]):
-                _fail(verdicts[j], need & (target[who] == j), value, RootWhy(roots[:, k].copy(), owner[:, k].copy()))
-            failed = passed = None
+    safety = RULE.evaluate_stack(inputs, RULE, {}, None, verdicts)
     lateral = inputs.motion["lateral"]
     with np.errstate(invalid="ignore"):
         roots = inputs.roots["lateral"]
@@ -171,4 +216,4 @@ def enforce_safety(inputs, verdicts: list) -> list:
         for v in verdicts:
             if v.rule.id in DIRECTIONAL_RULES:
                 _fail(v, unstable & (v.passed == PASS), z.real, why)
-    return verdicts
+    return [*verdicts, safety]

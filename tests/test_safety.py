@@ -220,3 +220,16 @@ def test_no_rule_at_all_still_fails_the_divergent_root():
     check = _safety_check(analysed, inputs, [])
     assert check.passed is False and check.margin == pytest.approx(-0.05) and check.margin_unit == "1/s"
     assert "of the spiral (lateral)" in check.message
+
+
+def test_uncertainty_fails_on_the_samples_that_diverge(run_cli, tmp_path):
+    # The nominal Navion is stable; a wide Clb uncertainty makes part of the samples' spirals divergent. With
+    # only roll-damping on, P(safety) is what fails the point (the nominal point reports no safety check).
+    text = (ROOT / "aircraft" / "navion-uncertain.yaml").read_text()
+    text = text.replace("samples: 10000", "samples: 300").replace("Clb: {relative: 0.7}", "Clb: {relative: 1.5}")
+    design = tmp_path / "uncertain.yaml"
+    design.write_text(text)
+    result = run_cli("--config", only(tmp_path, "roll-damping"), "--format", "json", design)
+    assert result.exit_code == 1, result.stdout
+    (point,) = json.loads(result.stdout)["files"][0]["conditions"][0]["points"]
+    assert point["passed"] is False and "safety" in point["failed_rules"]

@@ -45,6 +45,7 @@ from stabcheck.envelope.results import (
 from stabcheck.envelope.sampling import draw_chunk
 from stabcheck.envelope.search import search_bounds, worst_case
 from stabcheck.io.envelope_paths import Context, nominal_values
+from stabcheck.rules import safety
 
 CHUNK = 2048  # conditions per batch
 KEEP = 20  # worst samples kept per rule and grid point (the search's seeds)
@@ -144,9 +145,11 @@ def _uncertain(condition, row, point: PointResult, config, grading, options) -> 
     at_point = apply_point(source.mapping, swept, row)
     nominal = nominal_values(at_point, spec.names, Context(source.units, source.mass, source.reference))
     rules = {c.rule: j for j, c in enumerate(point.checks)}
-    passes, evaluated = np.zeros(len(rules), np.int64), np.zeros(len(rules), np.int64)
+    # the safety check is counted at every sample, also when the nominal point does not report it
+    counted = {**rules, safety.RULE.id: rules.get(safety.RULE.id, len(rules))}
+    passes, evaluated = np.zeros(len(counted), np.int64), np.zeros(len(counted), np.int64)
     all_pass = redrawn = 0
-    keep_m, keep_x = np.empty((0, len(rules))), np.empty((0, len(spec.names)))
+    keep_m, keep_x = np.empty((0, len(counted))), np.empty((0, len(spec.names)))
     least, greatest = np.full(len(spec.names), np.inf), np.full(len(spec.names), -np.inf)  # the values drawn
     for start in range(0, spec.samples, CHUNK):
         drawn, redraws = draw_chunk(spec, nominal, spec.seed, start, min(CHUNK, spec.samples - start))
@@ -157,7 +160,7 @@ def _uncertain(condition, row, point: PointResult, config, grading, options) -> 
         )
         rows = np.column_stack([np.broadcast_to(row, (len(x), len(row))), x])
         redrawn += redraws
-        bad, passed, margin, ok = _stack_arrays(condition, names, rows, config, grading, rules, options.progress)
+        bad, passed, margin, ok = _stack_arrays(condition, names, rows, config, grading, counted, options.progress)
         good = ~bad[:, None]
         evaluated += int(bad.sum()) + np.count_nonzero(good & (passed != -1), axis=0)
         passes += np.count_nonzero(good & (passed == 1), axis=0)
@@ -165,7 +168,11 @@ def _uncertain(condition, row, point: PointResult, config, grading, options) -> 
         keep_m, keep_x = np.vstack([keep_m, _margin_arrays(bad, passed, margin)]), np.vstack([keep_x, x])
         keep = np.unique(np.argsort(keep_m, axis=0, kind="stable")[:KEEP].ravel())
         keep_m, keep_x = keep_m[keep], keep_x[keep]
-    probability = {rule: Probability(int(passes[j]), int(evaluated[j])) for rule, j in rules.items()}
+    probability = {
+        rule: Probability(int(passes[j]), int(evaluated[j]))
+        for rule, j in counted.items()
+        if rule in rules or passes[j] < evaluated[j]  # the safety check where some sample fails it
+    }
     probability[ALL_RULES] = Probability(int(all_pass), spec.samples)
     worst = {}
     if options.worst_case:

@@ -6,6 +6,8 @@
 
 from __future__ import annotations
 
+import math
+import os
 import sys
 
 import click
@@ -14,6 +16,7 @@ from stabcheck.cli.group import (
     CHECK_EXAMPLES,
     EXIT_USAGE,
     broken_pipe,
+    dash_is_stdout,
     echo,
     guarded,
     same_file,
@@ -21,6 +24,15 @@ from stabcheck.cli.group import (
 )
 from stabcheck.text_safety import printable
 from stabcheck.vocabulary import CATEGORIES, CLASSES, FORMATS, PROFILES
+
+MAX_JOBS = 1024  # --jobs above this is a usage error (a larger count overflows the process pool's C int)
+
+
+def _finite(_ctx, _param, value):
+    """click.FloatRange lets NaN through (every comparison with it is false): a NaN is a bad value too."""
+    if value is not None and not math.isfinite(value):
+        raise click.BadParameter(f"expected a number, found {value}")
+    return value
 
 
 def _print_schema(ctx: click.Context, _param, value) -> None:
@@ -46,7 +58,8 @@ def _print_schema(ctx: click.Context, _param, value) -> None:
     "-o",
     type=click.Path(dir_okay=False),
     default=None,
-    help="Write the report to this file (atomically) instead of stdout.",
+    callback=dash_is_stdout,
+    help="Write the report to this file (atomically) instead of stdout (-: stdout).",
 )
 @click.option(
     "--profile",
@@ -96,6 +109,7 @@ def _print_schema(ctx: click.Context, _param, value) -> None:
 @click.option(
     "--min-probability",
     type=click.FloatRange(0.0, 1.0),
+    callback=_finite,
     default=0.95,
     show_default=True,
     help="For uncertain conditions, the least P(pass) of a rule at every grid point.",
@@ -106,7 +120,7 @@ def _print_schema(ctx: click.Context, _param, value) -> None:
 )
 @click.option(
     "--jobs",
-    type=click.IntRange(min=0),
+    type=click.IntRange(0, MAX_JOBS),
     default=1,
     show_default=True,
     help="Processes that share the conditions' chunks (0: every core).",
@@ -224,7 +238,7 @@ def run_check(
     if output is None and output_format == "table" and _writes_utf8(sys.stdout):
         from rich.console import Console
 
-        console = Console(markup=False, highlight=False, soft_wrap=False)
+        console = Console(width=_console_width(), markup=False, highlight=False, soft_wrap=False)
         console.on_broken_pipe = broken_pipe  # type: ignore[method-assign]  # rich's own handler exits 1
     figures, notice = None, None
     if output_format == "html":  # the command draws the pictures; the report only inlines them
@@ -262,6 +276,16 @@ def _writes_utf8(stream) -> bool:
         return codecs.lookup(getattr(stream, "encoding", None) or "ascii").name == "utf-8"
     except LookupError:
         return False
+
+
+def _console_width() -> int | None:
+    """The width given to the console: None (rich's own: COLUMNS, else the terminal's, else 80) unless COLUMNS
+    is set but not a positive whole number (``COLUMNS=0``, ``-5``, ``abc``): such a COLUMNS is ignored, as
+    though unset (rich would draw a table 0 characters wide, i.e. nothing)."""
+    columns = os.environ.get("COLUMNS")
+    if columns is None or (columns.strip().isdigit() and int(columns) > 0):
+        return None
+    return _stdout_width()
 
 
 def _stdout_width() -> int:

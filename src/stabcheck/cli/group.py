@@ -167,6 +167,11 @@ def warn_unused_options(config, **given) -> None:
             echo(f"warning: {option} is not used by profile {config.profile}", err=True)
 
 
+def dash_is_stdout(_ctx, _param, value):
+    """The callback of every ``--output``/``-o`` whose output is text: ``-`` is stdout (None), not a file."""
+    return None if value == "-" else value
+
+
 def same_file(output: str, paths) -> bool:
     """Whether ``output`` is (the same inode as) one of the checked files."""
     try:

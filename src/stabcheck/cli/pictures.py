@@ -138,7 +138,7 @@ def plot_command(
     "-o",
     type=click.Path(dir_okay=False),
     default=None,
-    help="The picture's file (.png, .svg, .pdf), or with --format json a .json file [default: stdout].",
+    help="The picture's file (.png, .svg, .pdf), or with --format json a .json file or - [default: stdout].",
 )
 @click.option(
     "--format",
@@ -198,6 +198,8 @@ def map_command(
         raise click.BadParameter(
             f"--format {map_format} but -o {output}: give -o a .{map_format} file", param_hint="--format"
         )
+    if output == "-" and map_format == "json":
+        output = None  # the data to stdout; a picture is not written to stdout (-o - is not a picture's suffix)
     config = _picture_config([path], config_file)
     options = {
         "config": config,

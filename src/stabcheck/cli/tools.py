@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from stabcheck.cli.group import EXIT_USAGE, guarded, same_file, warn_unused_options
+from stabcheck.cli.group import EXIT_USAGE, dash_is_stdout, guarded, same_file, warn_unused_options
 from stabcheck.vocabulary import CATEGORIES, CLASSES, PROFILES
 
 EXPORT_EXAMPLES = """\b
@@ -43,7 +43,8 @@ fails in NEW, 2 a file could not be checked (or usage error), 3 internal error.
     "-o",
     type=click.Path(dir_okay=False),
     default=None,
-    help="Write to this file instead of stdout; FILE.mat writes MATLAB.",
+    callback=dash_is_stdout,
+    help="Write to this file instead of stdout (-: stdout); FILE.mat writes MATLAB.",
 )
 @click.option("--debug", is_flag=True, help="Show the traceback of an internal error.")
 def export_command(path, export_format, output, debug) -> None:

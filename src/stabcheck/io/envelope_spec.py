@@ -45,6 +45,7 @@ MAX_CONDITIONS = 10**8  # grid points x samples, per condition and per run (docs
 MAX_STEPS = 10**6  # values on one range axis
 DISTRIBUTIONS = ("uniform", "normal")
 PARAMETER_KEYS = ("relative", "sigma", "from", "to", "distribution")
+SIGMAS = 3.0  # a normal parameter's worst case is searched over mean +- 3 sigma (envelope.search)
 
 
 @dataclass(frozen=True, slots=True)
@@ -273,6 +274,12 @@ def _parameter(
         return None
     if name in POSITIVE and form == "relative" and distribution == "uniform" and amount >= 1:
         check.fail((*where, form), f"{name} must stay positive: relative must be < 1, found {amount:g}")
+        return None
+    spread = amount * abs(nominal) if form == "relative" else amount
+    half_width = SIGMAS * spread if distribution == "normal" else spread
+    if not math.isfinite(abs(nominal) + half_width):
+        box = f"nominal +- {SIGMAS:g} sigma" if distribution == "normal" else "nominal +- relative x |nominal|"
+        check.fail((*where, form), f"{form} {amount:g} is too large: the range searched ({box}) overflows")
         return None
     if form == "relative":
         return Parameter(name, distribution, relative=amount)

@@ -72,7 +72,7 @@ def lateral_map_data(path: str, options: dict, evaluator=None) -> tuple:
     ``lateral_map.stack_evaluator``: the stacked engine); they shade the regions and label the boundaries,
     which are where the characteristic polynomial says a root crosses (``lateral_map.boundaries``).
     """
-    from stabcheck.io.atmosphere import density
+    from stabcheck.io.atmosphere import altitude_range, density
     from stabcheck.plots import lateral_map as lm
     from stabcheck.plots.poles import notes_limits
 
@@ -99,6 +99,11 @@ def lateral_map_data(path: str, options: dict, evaluator=None) -> tuple:
         found_x, found_y = lm.default_ranges(point[0], point[1], nominal)
         x_range, y_range = x_range or found_x, y_range or found_y
     altitudes = options.get("altitudes") or [None]
+    lowest, highest = altitude_range(result.aircraft.units)
+    for altitude in altitudes:
+        if altitude is not None and not lowest <= altitude <= highest:  # also NaN
+            unit = "ft" if result.aircraft.units == "imperial" else "m"
+            raise PlotError(f"--altitude {altitude:g} is outside the standard atmosphere, {lowest} to {highest} {unit}")
     grids = []
     if altitudes != [None] and block != "coefficients":  # once per condition, as docs/envelopes.md §5 asks
         print(

@@ -233,7 +233,7 @@ def document(results, profile: str = "notes", lazy: bool = False) -> dict:
         "schema": SCHEMA,
         "stabcheck_version": __version__,
         "profile": profile,
-        "passed": all(r.passed for r in results),
+        "passed": all(r.passed for r in results) and any(r.evaluated for r in results),  # never judged: no pass
         "files": files,
     }
 

@@ -279,7 +279,7 @@ def summary(results, excluded: int = 0) -> str:
     if failing:
         text += f"{failing} with failed checks"
     else:
-        text += "every check passed" if conditions else "nothing checked"
+        text += "every check passed" if any(r.evaluated for r in results) else "nothing checked"
     if bad:
         text += f"; {bad} file{'s' if bad != 1 else ''} could not be checked"
     if excluded:

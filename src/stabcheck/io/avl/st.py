@@ -136,6 +136,7 @@ def read_st(text: str, filename: str) -> StFile:
             _pairs(raw, number, target, target is derivatives, lines, invalid, fail)
 
     spiral_ratio = _completeness(section, header, derivatives, invalid, extra, fail)
+    _header_ranges(header, lines, avl_lines, fail)
     if problems:
         raise AvlError(filename, problems)
     return _st_file(filename, header, derivatives, slot_names, spiral_ratio, lines, warnings)
@@ -182,6 +183,21 @@ def _avl_output(text: str, filename: str) -> tuple[list[str], tuple]:
         f"spiral line, line {end + 1}) and is not read"
     )
     return lines[: end + 1], (warning,)
+
+
+def _header_ranges(header: dict, lines: dict, avl_lines: list, fail) -> None:
+    """Problems, at the value's own line, for a reference size that is not positive and an Alpha (degrees)
+    outside +-90."""
+
+    def at(name: str, message: str) -> None:
+        number = lines[name]
+        fail(message, number, avl_lines[number - 1].find(name) + 1)
+
+    for name in ("Sref", "Cref", "Bref"):
+        if name in header and header[name] <= 0:
+            at(name, f"expected a positive {name} (AVL's reference size), found {header[name]:g}")
+    if "Alpha" in header and not -90 <= header["Alpha"] <= 90:
+        at("Alpha", f"expected Alpha (degrees) between -90 and 90, found {header['Alpha']:g}")
 
 
 def _slot_names(line: str) -> dict:

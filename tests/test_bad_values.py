@@ -90,6 +90,13 @@ def test_an_uncertainty_whose_range_overflows_is_an_error_at_load(
     assert message in result.stderr
 
 
+def test_a_relative_uncertainty_whose_range_overflows_is_an_error_at_load(run_cli, tmp_path):
+    path, line = uncertain_with(tmp_path, "V: {relative: 1e308, distribution: normal}")  # 3 x 1e308 x 176 ft/s
+    result = run_cli(path)
+    usage_error(result, f"{path}:{line}:")
+    assert "conditions[0].uncertainty.V.relative: relative 1e+308 is too large" in result.stderr
+
+
 def test_a_large_sigma_that_fits_is_checked(run_cli, tmp_path):
     path, _ = uncertain_with(tmp_path, "coefficients.Cnb: {sigma: 5.9e307}")  # 3 sigma = 1.77e308 < max float
     result = run_cli(path)

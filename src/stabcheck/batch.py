@@ -28,7 +28,7 @@ condition) or a rules.GradingStack.
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sized
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -163,29 +163,66 @@ def _analyse_and_evaluate(stack: ConditionStack, config: Config, grading: Gradin
     return analysis, inputs, verdicts
 
 
-def _workers(jobs: int) -> int:
-    return os.cpu_count() or 1 if jobs == 0 else max(int(jobs), 1)
+class WorkerError(RuntimeError):
+    """A worker process could not start or died before its chunk was done (the run fails: exit 3)."""
 
 
-def _ordered(function, tasks: Iterable[tuple], jobs: int) -> Iterator:
-    """function(*task) for each task, in order; ``jobs`` > 1 runs them in that many processes, at most two
-    tasks per process in flight (so the inputs waiting for a worker do not grow with N)."""
-    workers = _workers(jobs)
+def cpus_available() -> int:
+    """The CPUs this process may run on: os.process_cpu_count() (Python 3.13+), else the scheduler's affinity
+    mask where the system has one, else os.cpu_count(); at least 1."""
+    count = getattr(os, "process_cpu_count", None)
+    if count is not None:
+        return count() or 1
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0)) or 1
+    return os.cpu_count() or 1
+
+
+def _workers(jobs: int, tasks: int | None = None) -> int:
+    """Worker processes for ``jobs`` (0: every CPU available): at most the CPUs available and the tasks."""
+    wanted = cpus_available() if jobs == 0 else max(int(jobs), 1)
+    return max(min(wanted, cpus_available(), wanted if tasks is None else tasks), 1)
+
+
+def _ordered(function, tasks: Iterable[tuple], jobs: int, count: int | None = None) -> Iterator:
+    """function(*task) for each task, in order; ``jobs`` > 1 runs them in up to that many processes (at most
+    the CPUs available and the ``count`` of tasks), at most two tasks per process in flight (so the inputs
+    waiting for a worker do not grow with N). A worker that cannot start or dies raises WorkerError."""
+    workers = _workers(jobs, count)
     if workers == 1:
         for task in tasks:
             yield function(*task)
         return
     from collections import deque
     from concurrent.futures import ProcessPoolExecutor
+    from concurrent.futures.process import BrokenProcessPool
 
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    try:
+        pool = ProcessPoolExecutor(max_workers=workers)
+    except OSError as exc:
+        raise WorkerError(f"the worker processes of --jobs {jobs} could not start: {exc}; run with --jobs 1") from exc
+    with pool:
         pending: deque = deque()
-        for task in tasks:
-            pending.append(pool.submit(function, *task))
-            if len(pending) >= 2 * workers:
+        try:
+            for task in tasks:
+                pending.append(_submit(pool, function, task, jobs))
+                if len(pending) >= 2 * workers:
+                    yield pending.popleft().result()
+            while pending:
                 yield pending.popleft().result()
-        while pending:
-            yield pending.popleft().result()
+        except BrokenProcessPool as exc:
+            raise WorkerError(
+                f"a worker process of --jobs {jobs} died before its chunk was done (killed by a signal, or out "
+                f"of memory): {exc}; run again with fewer jobs"
+            ) from exc
+
+
+def _submit(pool, function, task: tuple, jobs: int):
+    """pool.submit(function, *task); a worker that cannot be started (fork or spawn failed) is a WorkerError."""
+    try:
+        return pool.submit(function, *task)
+    except OSError as exc:
+        raise WorkerError(f"a worker process of --jobs {jobs} could not start: {exc}; run with --jobs 1") from exc
 
 
 def check_chunks(
@@ -193,8 +230,9 @@ def check_chunks(
 ) -> Iterator[CheckedChunk]:
     """Every chunk of ``stack``, analysed and checked, in order."""
     grades = _grading_stack(grading, stack.n, config)
-    tasks = ((stack.take(a, b), config, _take(grades, a, b), a, keep_vectors) for a, b in chunks(stack.n, chunk))
-    yield from _ordered(_check_chunk, tasks, jobs)
+    bounds = list(chunks(stack.n, chunk))
+    tasks = ((stack.take(a, b), config, _take(grades, a, b), a, keep_vectors) for a, b in bounds)
+    yield from _ordered(_check_chunk, tasks, jobs, len(bounds))
 
 
 def check_conditions(
@@ -276,8 +314,9 @@ def evaluate_chunks(
 ) -> Iterator[StackResult]:
     """One StackResult per given stack (chunk), in order; ``grading``: a Grading (or None) for every row."""
     config = config or default_config()
+    count = len(stacks) if isinstance(stacks, Sized) else None
     tasks = ((stack, config, _grading_stack(grading, stack.n, config)) for stack in stacks)
-    yield from _ordered(_arrays_of_chunk, tasks, jobs)
+    yield from _ordered(_arrays_of_chunk, tasks, jobs, count)
 
 
 def evaluate_stack(
@@ -286,8 +325,9 @@ def evaluate_stack(
     """Arrays only (see the module docstring): every rule's verdicts and every mode's characteristics."""
     config = config or default_config()
     grades = _grading_stack(grading, stack.n, config)
-    tasks = ((stack.take(a, b), config, _take(grades, a, b)) for a, b in chunks(stack.n, chunk))
-    parts = list(_ordered(_arrays_of_chunk, tasks, jobs))
+    bounds = list(chunks(stack.n, chunk))
+    tasks = ((stack.take(a, b), config, _take(grades, a, b)) for a, b in bounds)
+    parts = list(_ordered(_arrays_of_chunk, tasks, jobs, len(bounds)))
     if not parts:
         return StackResult(0, np.zeros(0, bool), {}, {})
     return StackResult.concatenate(parts)

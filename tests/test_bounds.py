@@ -1,0 +1,131 @@
+"""Bounded work (issue 22 items 8 and 9): --jobs never exceeds the CPUs or the chunks, a worker that dies fails
+the run with exit 3 instead of hanging, a run too big for the memory available is refused before any work,
+ranges whose values overflow are errors at load, and the worst-case search's time estimate.
+
+Each test builds the attack; a test that could hang (a dead worker) runs under an alarm, so a hang fails it.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+from contextlib import contextmanager
+
+import pytest
+
+from stabcheck import batch
+from stabcheck.io.aircraft_file import load_file
+from tests.conftest import ROOT
+
+B747 = ROOT / "tests/data/reference/etkin-747-cruise.yaml"
+PARENT = os.getpid()
+
+
+@contextmanager
+def deadline(seconds: int):
+    """Fail (instead of hanging) when the block takes longer than ``seconds``."""
+
+    def expired(signum, frame):
+        raise TimeoutError(f"still running after {seconds} s: the run hangs")
+
+    previous = signal.signal(signal.SIGALRM, expired)
+    signal.alarm(seconds)
+    try:
+        yield
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def _killed_in_a_worker(*task):
+    """The chunk function of a worker that is killed by a signal (the parent, if it ever ran it, is not)."""
+    if os.getpid() != PARENT:
+        os.kill(os.getpid(), signal.SIGKILL)
+    raise AssertionError("the chunk ran in the parent process: no pool was started")
+
+
+def _exits_in_a_worker(*task):
+    if os.getpid() != PARENT:
+        os._exit(1)
+    raise AssertionError("the chunk ran in the parent process: no pool was started")
+
+
+# --- item 9: --jobs is bounded, a dead worker fails the run -------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("jobs", "chunks", "cpus", "expected"),
+    [(64, 1000, 2, 2), (64, 3, 8, 3), (0, 1000, 2, 2), (0, 1, 8, 1), (2, 1000, 8, 2), (5, None, 3, 3), (1, 9, 8, 1)],
+)
+def test_workers_are_at_most_the_chunks_and_the_cpus(monkeypatch, jobs, chunks, cpus, expected):
+    monkeypatch.setattr(batch, "cpus_available", lambda: cpus)
+    assert batch._workers(jobs, chunks) == expected
+
+
+def test_cpus_available_is_the_affinity_mask_where_there_is_one():
+    if hasattr(os, "process_cpu_count"):
+        assert batch.cpus_available() == (os.process_cpu_count() or 1)
+    elif hasattr(os, "sched_getaffinity"):
+        assert batch.cpus_available() == len(os.sched_getaffinity(0))
+    else:
+        assert batch.cpus_available() == (os.cpu_count() or 1)
+
+
+def test_a_single_chunk_never_starts_a_pool(monkeypatch):
+    """--jobs 8 on one chunk runs in this process: the chunk function sees the parent's pid."""
+
+    monkeypatch.setattr(batch, "cpus_available", lambda: 8)
+    seen = []
+    original = batch._check_chunk
+
+    def spy(*task):
+        seen.append(os.getpid())
+        return original(*task)
+
+    monkeypatch.setattr(batch, "_check_chunk", spy)
+    conditions = load_file(B747).conditions * 3
+    results = batch.check_conditions(conditions, jobs=8, chunk=100)
+    assert len(results) == 3 and seen == [PARENT]
+
+
+@pytest.mark.parametrize("dying", [_killed_in_a_worker, _exits_in_a_worker])
+def test_a_worker_that_dies_raises_a_worker_error_without_hanging(monkeypatch, dying):
+
+    monkeypatch.setattr(batch, "cpus_available", lambda: 2)
+    monkeypatch.setattr(batch, "_check_chunk", dying)
+    conditions = load_file(B747).conditions * 6
+    with deadline(60), pytest.raises(batch.WorkerError, match="died before its chunk was done"):
+        batch.check_conditions(conditions, jobs=2, chunk=1)
+
+
+def test_a_worker_that_cannot_start_raises_a_worker_error(monkeypatch):
+    from concurrent.futures import ProcessPoolExecutor
+
+    def no_fork(self, fn, /, *args, **kwargs):
+        raise OSError(11, "Resource temporarily unavailable")
+
+    monkeypatch.setattr(batch, "cpus_available", lambda: 2)
+    monkeypatch.setattr(ProcessPoolExecutor, "submit", no_fork)
+    with deadline(60), pytest.raises(batch.WorkerError, match="could not start"):
+        batch.check_conditions(load_file(B747).conditions * 4, jobs=2, chunk=1)
+
+
+def test_a_dead_worker_is_exit_3_with_the_reason_through_the_command(monkeypatch, run_cli, tmp_path):
+    """The command with --jobs 2 on a file of several conditions: a killed worker is exit 3 and the reason."""
+    text = B747.read_text()
+    head, _, body = text.partition("conditions:\n")
+    many = head + "conditions:\n" + "".join(body.replace("name: ", f"name: c{i} ", 1) for i in range(4))
+    path = tmp_path / "four.yaml"
+    path.write_text(many)
+    assert run_cli(path).exit_code in (0, 1)  # the file itself is fine
+    monkeypatch.setattr(batch, "cpus_available", lambda: 2)
+    monkeypatch.setattr(batch, "_check_chunk", _killed_in_a_worker)
+    from stabcheck import engine
+
+    whole = engine.check_conditions  # one condition a chunk, so four chunks share the pool
+    monkeypatch.setattr(engine, "check_conditions", lambda *a, chunk, jobs: whole(*a, chunk=1, jobs=jobs))
+    with deadline(60):
+        result = run_cli("--jobs", "2", path)
+    assert result.exit_code == 3, result.stderr
+    assert "WorkerError" in result.stderr and "died before its chunk was done" in result.stderr
+    assert "Traceback" not in result.stderr

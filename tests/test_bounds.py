@@ -16,6 +16,7 @@ import pytest
 from stabcheck import batch
 from stabcheck.io.aircraft_file import load_file
 from tests.conftest import ROOT
+from tests.test_envelope_spec import U10, envelope, problems, text
 
 B747 = ROOT / "tests/data/reference/etkin-747-cruise.yaml"
 PARENT = os.getpid()
@@ -129,3 +130,45 @@ def test_a_dead_worker_is_exit_3_with_the_reason_through_the_command(monkeypatch
     assert result.exit_code == 3, result.stderr
     assert "WorkerError" in result.stderr and "died before its chunk was done" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+# --- item 8b: values that overflow are errors at load, naming the key ----------------------------------------------
+
+OVERFLOWS = [
+    # (the tail of the condition, the key named, its line offset from the tail's first line, its column)
+    ("    sweep:\n      coefficients.Clp: {from: -1e308, to: 1e308, steps: 3}\n", "sweep.coefficients.Clp", 1, 7),
+    ("    sweep:\n      coefficients.Cnb: {from: -1.7e308, to: 1.7e308, steps: 2}\n", "sweep.coefficients.Cnb", 1, 7),
+    (U10 + "      coefficients.CLa: {relative: 1e308}\n", "uncertainty.coefficients.CLa.relative", 2, 26),
+    (
+        U10 + "      coefficients.Cmq: {relative: 1e307, distribution: normal}\n",
+        "uncertainty.coefficients.Cmq.relative",
+        2,
+        26,
+    ),
+    (U10 + "      coefficients.Cnb: {sigma: 1e308}\n", "uncertainty.coefficients.Cnb.sigma", 2, 26),
+    (U10 + "      coefficients.Cnb: {from: -1.7e308, to: 1.7e308}\n", "uncertainty.coefficients.Cnb", 2, 7),
+]
+
+
+@pytest.mark.parametrize(("tail", "key", "offset", "column"), OVERFLOWS)
+def test_a_value_that_overflows_is_exit_2_at_load_naming_the_key(run_cli, tmp_path, tail, key, offset, column):
+    source, start = text(tail)
+    path = tmp_path / "overflow.yaml"
+    path.write_text(source)
+    result = run_cli(path)
+    assert result.exit_code == 2, result.stderr
+    assert f"{path}:{start + offset}:{column}: conditions[0].{key}: " in result.stderr, result.stderr
+    assert "overflows" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_a_range_to_near_the_largest_float_is_accepted_with_finite_values():
+    """{from: 1, to: 1e308, steps: 3} does not overflow: its values are 1, 5e307 and 1e308 (not inf)."""
+    sweep = envelope("    sweep:\n      V: {from: 1, to: 1e308, steps: 3}\n").sweep
+    assert sweep.axes[0].values == pytest.approx((1.0, 5e307, 1e308), rel=1e-15)
+    assert problems("    sweep:\n      V: {from: 1, to: 1e308, steps: 3}\n")[0] == []
+
+
+def test_range_values_of_a_usual_range_are_unchanged():
+    """The values of an ordinary range are the formula start + (stop - start) * i / (steps - 1) to the bit."""
+    values = envelope("    sweep:\n      V: {from: 130, to: 260, steps: 14}\n").sweep.axes[0].values
+    assert values == tuple(130 + 130 * i / 13 for i in range(14))

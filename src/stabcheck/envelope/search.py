@@ -17,9 +17,8 @@ import numpy as np
 
 from stabcheck.envelope.sampling import distribution_of
 from stabcheck.io.envelope_paths import POSITIVE
-from stabcheck.io.envelope_spec import UncertaintySpec
+from stabcheck.io.envelope_spec import SIGMAS, UncertaintySpec
 
-SIGMAS = 3.0  # a normal parameter is searched over mean +- 3 sigma
 POSITIVE_FLOOR = 1e-3  # a quantity that must stay positive is searched down to this fraction of its nominal
 
 

@@ -23,6 +23,10 @@ Decisions (also in CHANGELOG.md):
 - A trim ``CL`` written in the condition together with a varied V, rho, altitude, mass.m or
   mass.W is an error unless ``CL`` is itself varied (swept or uncertain).
 - Grid points x samples <= 10^8 per condition.
+- Every value a range, a bound or a draw can take is a finite float: a range or a uniform
+  ``from``/``to`` whose span overflows (``{from: -1e308, to: 1e308}``), or a ``relative`` or
+  ``sigma`` whose box about the nominal overflows (nominal +- r|nominal|, +- SIGMAS sigma for a
+  normal one), is an error at load naming the key.
 """
 
 from __future__ import annotations
@@ -43,6 +47,7 @@ from stabcheck.io.problems import Checker, describe
 
 MAX_CONDITIONS = 10**8  # grid points x samples, per condition and per run (docs/envelopes.md §5)
 MAX_STEPS = 10**6  # values on one range axis
+SIGMAS = 3.0  # a normal parameter is searched over mean +- 3 sigma (envelope.search)
 DISTRIBUTIONS = ("uniform", "normal")
 PARAMETER_KEYS = ("relative", "sigma", "from", "to", "distribution")
 
@@ -144,8 +149,23 @@ def parse_sweep(check: Checker, node, path: tuple, condition: dict, context: Con
             axes.append(Axis(name, spec))
         else:
             start, stop, steps = spec.start, spec.stop, spec.steps
-            axes.append(Axis(name, tuple(start + (stop - start) * i / (steps - 1) for i in range(steps))))
+            axes.append(Axis(name, tuple(_range_value(start, stop, i, steps) for i in range(steps))))
     return SweepSpec(tuple(axes))
+
+
+def _range_value(start: float, stop: float, i: int, steps: int) -> float:
+    """Value i of an inclusive range; where (stop - start) * i overflows (a span near the largest float), the
+    fraction is taken first (the usual order is kept elsewhere, so the values written before do not move)."""
+    value = start + (stop - start) * i / (steps - 1)
+    return value if math.isfinite(value) else start + (stop - start) * (i / (steps - 1))
+
+
+def _overflows(check: Checker, where: tuple, start: float, stop: float) -> bool:
+    """Record a problem when the span from ``start`` to ``stop`` is beyond the largest float."""
+    if math.isfinite(stop - start):
+        return False
+    check.fail(where, f"the range from {start:g} to {stop:g} overflows: its span is beyond the largest float")
+    return True
 
 
 @dataclass(frozen=True, slots=True)
@@ -185,6 +205,8 @@ def _axis_spec(check: Checker, value, where: tuple, name: str, context: Context)
         return None
     if start == stop:
         check.fail((*where, "to"), f"a range needs from != to (both {start:g}); for one value write [{start:g}]")
+        return None
+    if _overflows(check, where, start, stop):
         return None
     return _Range(start, stop, steps)
 
@@ -274,6 +296,15 @@ def _parameter(
     if name in POSITIVE and form == "relative" and distribution == "uniform" and amount >= 1:
         check.fail((*where, form), f"{name} must stay positive: relative must be < 1, found {amount:g}")
         return None
+    spread = amount * abs(nominal) if form == "relative" else amount
+    box = spread * (SIGMAS if distribution == "normal" else 1.0)
+    if not all(math.isfinite(v) for v in (spread, box, nominal - box, nominal + box, 2 * box)):
+        check.fail(
+            (*where, form),
+            f"{form} {amount:g} about the nominal {name} {nominal:g} overflows: the values drawn or searched "
+            f"({'+-' if distribution == 'uniform' else f'+-{SIGMAS:g} sigma'}) are beyond the largest float",
+        )
+        return None
     if form == "relative":
         return Parameter(name, distribution, relative=amount)
     return Parameter(name, distribution, sigma=amount)
@@ -296,6 +327,8 @@ def _range_parameter(
         return None
     if start == stop:
         check.fail((*where, "to"), f"a range needs from != to (both {start:g})")
+        return None
+    if _overflows(check, where, start, stop):
         return None
     return Parameter(name, "uniform", low=min(start, stop), high=max(start, stop))
 

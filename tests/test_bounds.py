@@ -10,6 +10,7 @@ from __future__ import annotations
 import os
 import signal
 from contextlib import contextmanager
+from pathlib import Path
 
 import pytest
 
@@ -172,3 +173,62 @@ def test_range_values_of_a_usual_range_are_unchanged():
     """The values of an ordinary range are the formula start + (stop - start) * i / (steps - 1) to the bit."""
     values = envelope("    sweep:\n      V: {from: 130, to: 260, steps: 14}\n").sweep.axes[0].values
     assert values == tuple(130 + 130 * i / 13 for i in range(14))
+
+
+# --- item 8a: a run that cannot fit in memory is refused before any work ------------------------------------------
+
+NAVION_ENVELOPE = ROOT / "aircraft/navion-envelope.yaml"
+
+
+def test_a_run_beyond_the_memory_available_is_refused_before_any_work(monkeypatch, run_cli):
+    from stabcheck.envelope import options
+
+    needed = 84 * options.BYTES_PER_GRID_POINT  # the shipped file's 14 x 3 x 2 grid points
+    monkeypatch.setattr(options, "memory_available", lambda: needed - 1)
+    monkeypatch.setattr(batch, "check_chunks", lambda *a, **k: pytest.fail("work started before the refusal"))
+    result = run_cli(NAVION_ENVELOPE)
+    assert result.exit_code == 2, result.stderr
+    assert f"about {needed / 1e9:.3g} GB of memory (84 grid points" in result.stderr
+    assert f"{(needed - 1) / 1e9:.3g} GB is available" in result.stderr and "fewer steps" in result.stderr
+
+
+@pytest.mark.parametrize("available", [84 * 45_000 * 100, None])
+def test_a_run_that_fits_or_whose_memory_is_unknown_is_checked(monkeypatch, run_cli, available):
+    from stabcheck.envelope import options
+
+    reference = run_cli("--format", "json", NAVION_ENVELOPE)
+    monkeypatch.setattr(options, "memory_available", lambda: available)
+    result = run_cli("--format", "json", NAVION_ENVELOPE)
+    assert result.exit_code == reference.exit_code and result.exit_code in (0, 1)
+    assert result.stdout == reference.stdout
+
+
+def test_memory_available_is_the_kernels_figure():
+    from stabcheck.envelope.options import memory_available
+
+    got = memory_available()
+    physical = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    assert got is not None and 0 < got <= physical
+    if os.path.exists("/proc/meminfo"):
+        fields = dict(line.split(":", 1) for line in Path("/proc/meminfo").read_text().splitlines())
+        expected = int(fields["MemAvailable"].split()[0]) * 1024
+        assert abs(got - expected) < 0.2 * physical  # read a moment apart: the figure moves
+
+
+def test_the_bytes_per_grid_point_is_not_an_underestimate(tmp_path):
+    """The peak memory traced (tracemalloc) over checking the shipped envelope and writing its JSON report, per
+    grid point, is within BYTES_PER_GRID_POINT."""
+    import tracemalloc
+
+    from stabcheck import engine
+    from stabcheck.envelope.options import BYTES_PER_GRID_POINT
+
+    engine.check_file(str(NAVION_ENVELOPE))  # imports and caches first
+    tracemalloc.start()
+    try:
+        base = tracemalloc.get_traced_memory()[0]
+        engine.Report((engine.check_file(str(NAVION_ENVELOPE)),)).to_json()
+        peak = tracemalloc.get_traced_memory()[1] - base
+    finally:
+        tracemalloc.stop()
+    assert 0.5 * BYTES_PER_GRID_POINT < peak / 84 <= BYTES_PER_GRID_POINT

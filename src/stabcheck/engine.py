@@ -187,9 +187,10 @@ def check_walk(
     """Check every file of a walk, each under its own guard: an internal error in one file is kept in its
     FileResult (``crash``, exit 3 at the end) and the other files are still checked.
 
-    All files are loaded first, so the run's size (grid points x samples, docs/envelopes.md §5) is checked before
-    any work: over the limit, every file with a sweep or uncertainty is an error."""
-    from stabcheck.envelope.options import over_limit, run_size
+    All files are loaded first, so the run's size (grid points x samples, docs/envelopes.md §5) and its memory
+    (envelope.options.memory_needed) are checked before any work: over the limit or beyond the memory available,
+    every file with a sweep or uncertainty is an error."""
+    from stabcheck.envelope import options as sizes
 
     loaded: list = []
     for entry in walk.entries:
@@ -203,10 +204,13 @@ def check_walk(
             loaded.append((entry.path, exc))
         except Exception as exc:
             loaded.append((entry.path, _crash(exc)))
-    too_many = over_limit(run_size([a for _, a in loaded if isinstance(a, Aircraft)]))
+    aircraft = [a for _, a in loaded if isinstance(a, Aircraft)]
+    too_many = sizes.over_limit(sizes.run_size(aircraft)) or sizes.over_memory(
+        sizes.memory_needed(aircraft), sizes.memory_available()
+    )
     progress = getattr(envelope_options, "progress", None)
     if progress is not None and not too_many:
-        progress.start(run_size([a for _, a in loaded if isinstance(a, Aircraft)]))
+        progress.start(sizes.run_size(aircraft))
     results = []
     try:
         for path, item in loaded:

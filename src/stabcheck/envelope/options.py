@@ -7,12 +7,18 @@ imported when a condition has a sweep or uncertainty.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from typing import Protocol
 
 from stabcheck.io.envelope_spec import MAX_CONDITIONS
 
 DEFAULT_MIN_PROBABILITY = 0.95
+# Memory a grid point holds from its evaluation until the report is written: the peak traced by tracemalloc over
+# engine.check_file and the JSON report of aircraft/navion-envelope.yaml with its V axis at 350 steps (2100 grid
+# points: 37.4 kB a point; 42.8 kB at the shipped 84), Python 3.11, numpy 2, rounded up. Monte Carlo samples are
+# evaluated in chunks and not kept, so they add no memory per sample.
+BYTES_PER_GRID_POINT = 45_000
 
 
 class Progress(Protocol):
@@ -56,4 +62,45 @@ def over_limit(total: int) -> str | None:
     return (
         f"the run has {total:.3g} conditions (grid points x samples over every file); "
         f"at most {MAX_CONDITIONS:.0e} in one run"
+    )
+
+
+def grid_points(condition) -> int:
+    """Grid points a condition keeps until the report is written (1 for a plain or only uncertain condition)."""
+    source = condition.envelope
+    if source is None or source.envelope.sweep is None:
+        return 1
+    return source.envelope.sweep.size
+
+
+def memory_needed(aircraft_list) -> int:
+    """Bytes a whole run is estimated to hold: its grid points x BYTES_PER_GRID_POINT."""
+    return BYTES_PER_GRID_POINT * sum(grid_points(c) for aircraft in aircraft_list for c in aircraft.conditions)
+
+
+def memory_available() -> int | None:
+    """Bytes of memory available: MemAvailable of /proc/meminfo (Linux), else the physical memory
+    (os.sysconf SC_PHYS_PAGES x SC_PAGE_SIZE), else None (not known: no run is refused for memory)."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as meminfo:
+            for line in meminfo:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    try:
+        return os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (AttributeError, OSError, ValueError):
+        return None
+
+
+def over_memory(needed: int, available: int | None) -> str | None:
+    """Why a run estimated to need ``needed`` bytes does not fit in ``available`` bytes, or None when it fits."""
+    if available is None or needed <= available:
+        return None
+    points = needed // BYTES_PER_GRID_POINT
+    return (
+        f"the run would need about {needed / 1e9:.3g} GB of memory ({points:.3g} grid points x "
+        f"{BYTES_PER_GRID_POINT / 1e3:g} kB, kept until the report is written) and {available / 1e9:.3g} GB is "
+        "available: sweep fewer steps (fewer grid points), or split the sweep over several runs"
     )

@@ -7,6 +7,7 @@ Each test builds the attack; a test that could hang (a dead worker) runs under a
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import signal
 from contextlib import contextmanager
@@ -232,3 +233,84 @@ def test_the_bytes_per_grid_point_is_not_an_underestimate(tmp_path):
     finally:
         tracemalloc.stop()
     assert 0.5 * BYTES_PER_GRID_POINT < peak / 84 <= BYTES_PER_GRID_POINT
+
+
+# --- item 8c: the worst-case search's estimated time ----------------------------------------------------------------
+
+
+def test_seconds_left_is_evaluations_times_time_per_evaluation_times_points_left():
+    from stabcheck.envelope.options import seconds_left
+
+    assert seconds_left(300, 0.002, 10) == pytest.approx(6.0)
+    assert seconds_left(300, 0.002, 0) == 0.0
+
+
+@pytest.mark.parametrize(
+    ("seconds", "shown"),
+    [(None, ""), (0.2, "worst case: about 1 s left"), (42.4, "worst case: about 42 s left"), (600, "about 10 min")],
+)
+def test_the_bar_shows_about_n_s_left(seconds, shown):
+    from stabcheck.report.progress import about_left
+
+    assert shown in about_left(seconds) and (shown == "") == (about_left(seconds) == "")
+
+
+class _Told:
+    """A Progress that records what it is told."""
+
+    def __init__(self):
+        self.left: list[float] = []
+        self.at: list[float] = []
+
+    def start(self, total):
+        pass
+
+    def advance(self, count):
+        pass
+
+    def stop(self):
+        pass
+
+    def remaining(self, seconds):
+        import time
+
+        self.left.append(seconds)
+        self.at.append(time.perf_counter())
+
+
+def test_worst_case_tells_its_estimate_after_each_grid_point(monkeypatch, tmp_path):
+    """Four grid points: after each, the estimate is the first point's search time x the points left (so it falls
+    linearly to 0), and the first estimate is the time the three other points then take, within a factor 10."""
+    import time
+
+    from stabcheck import engine
+    from stabcheck.config import default_config
+    from stabcheck.envelope.options import EnvelopeOptions
+
+    tail = "    sweep:\n      V: [150, 170, 190, 210]\n" + U10 + "      coefficients.Cnb: {relative: 0.3}\n"
+    path = tmp_path / "worst.yaml"
+    path.write_text(text(tail)[0])
+    monkeypatch.setattr("stabcheck.envelope.run.SEARCH_ITERATIONS", 2)  # a short search: the estimate is the same
+    monkeypatch.setattr("stabcheck.envelope.run.SEARCH_POPULATION", 3)
+    told = _Told()
+    config = default_config()
+    config = dataclasses.replace(config, rules={k: v for k, v in config.rules.items() if k == "spiral-time-to-double"})
+    engine.check_file(str(path), config=config, envelope_options=EnvelopeOptions(worst_case=True, progress=told))
+    end = time.perf_counter()
+    assert len(told.left) == 4 and told.left[-1] == 0.0
+    assert told.left[0] > 0
+    assert told.left == pytest.approx([told.left[0] * k / 3 for k in (3, 2, 1, 0)])
+    took = end - told.at[0]
+    assert took / 10 < told.left[0] < took * 10
+
+
+def test_no_estimate_without_worst_case(tmp_path):
+    from stabcheck import engine
+    from stabcheck.envelope.options import EnvelopeOptions
+
+    tail = "    sweep:\n      V: [150, 170]\n" + U10 + "      coefficients.Cnb: {relative: 0.3}\n"
+    path = tmp_path / "mc.yaml"
+    path.write_text(text(tail)[0])
+    told = _Told()
+    engine.check_file(str(path), envelope_options=EnvelopeOptions(progress=told))
+    assert told.left == []

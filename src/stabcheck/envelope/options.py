@@ -31,10 +31,17 @@ class Progress(Protocol):
     def stop(self) -> None: ...
 
 
+def seconds_left(evaluations_per_point: int, seconds_per_evaluation: float, points_left: int) -> float:
+    """The time the worst-case search still needs: the evaluations of one grid point's search x the time one
+    evaluation took (both measured at the condition's first grid point) x the grid points left."""
+    return max(evaluations_per_point, 0) * max(seconds_per_evaluation, 0.0) * max(points_left, 0)
+
+
 @dataclass(frozen=True, slots=True)
 class EnvelopeOptions:
     """``worst_case``: search the uncertainty box per rule; ``min_probability``: the least P(pass) of a rule
-    that passes [0, 1]; ``progress``: told of the work done (None: nothing is reported)."""
+    that passes [0, 1]; ``progress``: told of the work done (None: nothing is reported) and, when it has a
+    ``remaining(seconds)`` method, of the worst-case search's estimated time left (``seconds_left``)."""
 
     worst_case: bool = False
     min_probability: float = DEFAULT_MIN_PROBABILITY

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import time
 
 import numpy as np
 
@@ -31,6 +32,7 @@ from stabcheck.envelope.options import (  # noqa: F401 (the run's options, impor
     conditions_of,
     over_limit,
     run_size,
+    seconds_left,
 )
 from stabcheck.envelope.points import build_points
 from stabcheck.envelope.results import (
@@ -62,18 +64,23 @@ def evaluate_envelope(filename: str, condition, config, grading, options: Envelo
     swept = sweep.names if sweep else ()
     size = sweep.size if sweep else 1
     parts: list = []
+    clock = _SearchClock()
     for start in range(0, size, CHUNK):
         rows = grid_chunk(sweep, start, CHUNK) if sweep else np.zeros((1, 0))
         columns = _grid_columns(condition, swept, rows, config, grading, options)
         if uncertainty is None:
             parts.append(columns)
             continue
-        records = [
-            _uncertain(condition, row, columns.point(i), config, grading, options)
-            if columns.point(i).problem is None
-            else columns.point(i)
-            for i, row in enumerate(rows)
-        ]
+        records = []
+        for i, row in enumerate(rows):
+            point = columns.point(i)
+            records.append(
+                point
+                if point.problem is not None
+                else _uncertain(condition, row, point, config, grading, options, clock)
+            )
+            if options.worst_case:
+                clock.tell(options.progress, size - start - i - 1)
         parts.append(PointList(records))
     parameters = uncertainty.names if uncertainty else ()
     return EnvelopeResult(
@@ -86,6 +93,25 @@ def evaluate_envelope(filename: str, condition, config, grading, options: Envelo
         options.min_probability,
         options.worst_case,
     )
+
+
+@dataclasses.dataclass
+class _SearchClock:
+    """The worst-case search of a condition's first grid point: how many conditions it evaluated and how long it
+    took; the estimate of the time left (options.seconds_left) follows from them."""
+
+    evaluations: int = 0
+    seconds: float = 0.0
+
+    def record(self, evaluations: int, seconds: float) -> None:
+        if self.evaluations == 0 and evaluations > 0:
+            self.evaluations, self.seconds = evaluations, seconds
+
+    def tell(self, progress, points_left: int) -> None:
+        """Tell ``progress`` (when it has ``remaining``) the search's estimated seconds left."""
+        remaining = getattr(progress, "remaining", None)
+        if remaining is not None and self.evaluations:
+            remaining(seconds_left(self.evaluations, self.seconds / self.evaluations, points_left))
 
 
 def _grid_columns(condition, names, rows, config, grading, options: EnvelopeOptions) -> GridColumns:
@@ -135,7 +161,7 @@ def _margin_arrays(bad, passed, margin) -> np.ndarray:
     return out
 
 
-def _uncertain(condition, row, point: PointResult, config, grading, options) -> PointResult:
+def _uncertain(condition, row, point: PointResult, config, grading, options, clock=None) -> PointResult:
     """Monte Carlo at one grid point in chunks (counts and the KEEP worst samples per rule), then the search."""
     source = condition.envelope
     sweep, spec = source.envelope.sweep, source.envelope.uncertainty
@@ -184,6 +210,7 @@ def _uncertain(condition, row, point: PointResult, config, grading, options) -> 
             config,
             grading,
             options,
+            clock or _SearchClock(),
         )
     return PointResult(
         point.name,
@@ -200,7 +227,7 @@ def _uncertain(condition, row, point: PointResult, config, grading, options) -> 
 
 
 def _search(
-    condition, names, row, spec, nominal, rules, point, keep_m, keep_x, drawn_range, config, grading, options
+    condition, names, row, spec, nominal, rules, point, keep_m, keep_x, drawn_range, config, grading, options, clock
 ) -> dict:
     """Per rule with a margin, the least margin over the uncertainty box (differential evolution seeded with the
     worst samples), every evaluation through _stack_arrays, shared between rules by a cache. The box covers every
@@ -208,6 +235,7 @@ def _search(
     of every sample (``keep_m`` keeps each rule's least); each worst case carries its check's message there."""
     bounds = search_bounds(spec, nominal, drawn_range)
     cache: dict = {}
+    began = time.perf_counter()
 
     def margins(x: np.ndarray) -> np.ndarray:
         todo = [r for r in map(tuple, x) if r not in cache]
@@ -252,6 +280,7 @@ def _search(
             None if sampled is None or sampled <= -PENALTY / 2 else sampled,
             found.evaluations,
         )
+    clock.record(len(cache), time.perf_counter() - began)
     return _with_messages(out, condition, names, row, config, grading)
 
 

@@ -14,6 +14,15 @@ if TYPE_CHECKING:
 LONG_RUN = 200  # conditions; about one second at the per-condition cost of the analysis
 
 
+def about_left(seconds: float | None) -> str:
+    """The worst-case search's estimate as the bar shows it: "worst case: about N s left" ("" when unknown)."""
+    if seconds is None:
+        return ""
+    if seconds >= 120:
+        return f"worst case: about {round(seconds / 60)} min left"
+    return f"worst case: about {max(round(seconds), 1)} s left"
+
+
 def wanted(stream, total: int) -> bool:
     """A bar is shown only on a terminal, for a run of at least LONG_RUN conditions."""
     isatty = getattr(stream, "isatty", None)
@@ -21,7 +30,8 @@ def wanted(stream, total: int) -> bool:
 
 
 class ProgressBar:
-    """``start(total)``, ``advance(count)``, ``stop()``: a rich bar on ``stream`` when ``wanted``, else nothing."""
+    """``start(total)``, ``advance(count)``, ``remaining(seconds)`` (the worst-case search's estimate, shown
+    beside the bar as ``about_left``), ``stop()``: a rich bar on ``stream`` when ``wanted``, else nothing."""
 
     def __init__(self, stream) -> None:
         self.stream = stream
@@ -40,15 +50,20 @@ class ProgressBar:
             BarColumn(),
             MofNCompleteColumn(),
             TimeRemainingColumn(),
+            TextColumn("{task.fields[left]}"),
             console=console,
             transient=True,
         )
-        self._task = self._progress.add_task("check", total=total)
+        self._task = self._progress.add_task("check", total=total, left="")
         self._progress.start()
 
     def advance(self, count: int) -> None:
         if self._progress is not None and self._task is not None:
             self._progress.advance(self._task, count)
+
+    def remaining(self, seconds: float) -> None:
+        if self._progress is not None and self._task is not None:
+            self._progress.update(self._task, left=about_left(seconds))
 
     def stop(self) -> None:
         if self._progress is not None:

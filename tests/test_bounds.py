@@ -316,3 +316,17 @@ def test_no_estimate_without_worst_case(tmp_path):
     told = _Told()
     engine.check_file(str(path), envelope_options=EnvelopeOptions(progress=told))
     assert told.left == []
+
+
+def test_the_estimate_never_reaches_a_pipe():
+    import io
+
+    from stabcheck.report.progress import ProgressBar
+
+    stream = io.StringIO()
+    bar = ProgressBar(stream)
+    bar.start(10_000)
+    bar.remaining(42.0)
+    bar.advance(10)
+    bar.stop()
+    assert stream.getvalue() == ""

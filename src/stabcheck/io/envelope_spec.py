@@ -23,6 +23,10 @@ Decisions (also in CHANGELOG.md):
 - A trim ``CL`` written in the condition together with a varied V, rho, altitude, mass.m or
   mass.W is an error unless ``CL`` is itself varied (swept or uncertain).
 - Grid points x samples <= 10^8 per condition.
+- Every value a range, a bound or a draw can take is a finite float: a range or a uniform
+  ``from``/``to`` whose span overflows (``{from: -1e308, to: 1e308}``), or a ``relative`` or
+  ``sigma`` whose box about the nominal overflows (nominal +- r|nominal|, +- SIGMAS sigma for a
+  normal one), is an error at load naming the key.
 """
 
 from __future__ import annotations
@@ -43,9 +47,9 @@ from stabcheck.io.problems import Checker, describe
 
 MAX_CONDITIONS = 10**8  # grid points x samples, per condition and per run (docs/envelopes.md §5)
 MAX_STEPS = 10**6  # values on one range axis
+SIGMAS = 3.0  # a normal parameter is searched over mean +- 3 sigma (envelope.search)
 DISTRIBUTIONS = ("uniform", "normal")
 PARAMETER_KEYS = ("relative", "sigma", "from", "to", "distribution")
-SIGMAS = 3.0  # a normal parameter's worst case is searched over mean +- 3 sigma (envelope.search)
 
 
 @dataclass(frozen=True, slots=True)
@@ -145,8 +149,23 @@ def parse_sweep(check: Checker, node, path: tuple, condition: dict, context: Con
             axes.append(Axis(name, spec))
         else:
             start, stop, steps = spec.start, spec.stop, spec.steps
-            axes.append(Axis(name, tuple(start + (stop - start) * i / (steps - 1) for i in range(steps))))
+            axes.append(Axis(name, tuple(_range_value(start, stop, i, steps) for i in range(steps))))
     return SweepSpec(tuple(axes))
+
+
+def _range_value(start: float, stop: float, i: int, steps: int) -> float:
+    """Value i of an inclusive range; where (stop - start) * i overflows (a span near the largest float), the
+    fraction is taken first (the usual order is kept elsewhere, so the values written before do not move)."""
+    value = start + (stop - start) * i / (steps - 1)
+    return value if math.isfinite(value) else start + (stop - start) * (i / (steps - 1))
+
+
+def _overflows(check: Checker, where: tuple, start: float, stop: float) -> bool:
+    """Record a problem when the span from ``start`` to ``stop`` is beyond the largest float."""
+    if math.isfinite(stop - start):
+        return False
+    check.fail(where, f"the range from {start:g} to {stop:g} overflows: its span is beyond the largest float")
+    return True
 
 
 @dataclass(frozen=True, slots=True)
@@ -186,6 +205,8 @@ def _axis_spec(check: Checker, value, where: tuple, name: str, context: Context)
         return None
     if start == stop:
         check.fail((*where, "to"), f"a range needs from != to (both {start:g}); for one value write [{start:g}]")
+        return None
+    if _overflows(check, where, start, stop):
         return None
     return _Range(start, stop, steps)
 
@@ -277,7 +298,9 @@ def _parameter(
         return None
     spread = amount * abs(nominal) if form == "relative" else amount
     half_width = SIGMAS * spread if distribution == "normal" else spread
-    if not math.isfinite(abs(nominal) + half_width):
+    if not all(
+        math.isfinite(v) for v in (spread, half_width, nominal - half_width, nominal + half_width, 2 * half_width)
+    ):
         box = f"nominal +- {SIGMAS:g} sigma" if distribution == "normal" else "nominal +- relative x |nominal|"
         check.fail((*where, form), f"{form} {amount:g} is too large: the range searched ({box}) overflows")
         return None
@@ -303,6 +326,8 @@ def _range_parameter(
         return None
     if start == stop:
         check.fail((*where, "to"), f"a range needs from != to (both {start:g})")
+        return None
+    if _overflows(check, where, start, stop):
         return None
     return Parameter(name, "uniform", low=min(start, stop), high=max(start, stop))
 

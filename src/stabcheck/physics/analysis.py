@@ -9,6 +9,7 @@ physics.stack.StackAnalysis: the numbers are computed once, on stacks
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import cast
 
 import numpy as np
 
@@ -178,7 +179,8 @@ def condition_view(sa: stack.StackAnalysis, i: int) -> ConditionAnalysis:
         motions[motion_name] = MotionResult(
             tuple(complex(z) for z in motion.roots[i]), vectors, assignment.unidentified, assignment.note
         )
-        modes.update(_mode_views(sa, motion, i, c.V, length, assignment))
+        # The loader requires reference.c with a longitudinal block and reference.b with a lateral one.
+        modes.update(_mode_views(sa, motion, i, c.V, cast(float, length), assignment))
     warnings = []
     if ROLL_SPIRAL in modes and modes[ROLL_SPIRAL].exact is not None:
         warnings.append(

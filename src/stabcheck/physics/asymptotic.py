@@ -22,7 +22,7 @@ from stabcheck.physics.characteristics import characteristics_stack
 from stabcheck.vocabulary import DUTCH_ROLL, PHUGOID, ROLL_SPIRAL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
 
 
-def quadratic_roots(a, b, c):
+def quadratic_roots(a: np.ndarray | float, b: np.ndarray | float, c: np.ndarray | float) -> np.ndarray:
     """Both roots of a x^2 + b x + c = 0, shape (..., 2), complex; NaN where a = 0.
 
     The larger-magnitude root first, computed without cancellation.
@@ -38,7 +38,9 @@ def quadratic_roots(a, b, c):
     return np.where((a == 0)[..., None], np.nan + 0j, out)
 
 
-def phugoid(xu, zu, CL):
+def phugoid(
+    xu: np.ndarray | float, zu: np.ndarray | float, CL: np.ndarray | float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Phugoid (eq. 8): roots of Lambda^2 - xu Lambda - zu CL/2 = 0.
 
     Returns (roots, Omega, zeta): Omega_ph = (-zu CL/2)^(1/2), zeta_ph = -xu / (2 Omega_ph),
@@ -52,7 +54,14 @@ def phugoid(xu, zu, CL):
     return roots, omega, zeta
 
 
-def short_period(zw, mq, mwdot, mw, mu_c, b_):
+def short_period(
+    zw: np.ndarray | float,
+    mq: np.ndarray | float,
+    mwdot: np.ndarray | float,
+    mw: np.ndarray | float,
+    mu_c: np.ndarray | float,
+    b_: np.ndarray | float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Short period (eq. 9): Lambda^2 - (zw + (mq + mwdot)/b_) Lambda + (zw mq - mw mu_c)/b_ = 0.
 
     Returns (roots, Omega, zeta): Omega_sp = ((mu_c (-mw) + mq zw)/b_)^(1/2),
@@ -68,7 +77,9 @@ def short_period(zw, mq, mwdot, mw, mu_c, b_):
     return roots, omega, zeta
 
 
-def dutch_roll(nv, mu_s, c_):
+def dutch_roll(
+    nv: np.ndarray | float, mu_s: np.ndarray | float, c_: np.ndarray | float
+) -> tuple[np.ndarray, np.ndarray]:
     """Dutch roll (eq. 11): c_ Lambda^2 + mu_s nv = 0, undamped at this order.
 
     Returns (roots, Omega): Omega_dr = (mu_s nv / c_)^(1/2), NaN where nv <= 0 (the
@@ -81,7 +92,17 @@ def dutch_roll(nv, mu_s, c_):
     return roots, omega
 
 
-def roll_spiral_quadratic(lv, lp, lr, nv, np_, nr, a_, c_, CL):
+def roll_spiral_quadratic(
+    lv: np.ndarray | float,
+    lp: np.ndarray | float,
+    lr: np.ndarray | float,
+    nv: np.ndarray | float,
+    np_: np.ndarray | float,
+    nr: np.ndarray | float,
+    a_: np.ndarray | float,
+    c_: np.ndarray | float,
+    CL: np.ndarray | float,
+) -> np.ndarray:
     """Both roots of a_ nv L^2 + [lv (np - c_ CL/2) - lp nv] L + (lv nr - lr nv) CL/2 = 0.
 
     The large root approximates roll subsidence, the small one the spiral; complex
@@ -94,11 +115,26 @@ def roll_spiral_quadratic(lv, lp, lr, nv, np_, nr, a_, c_, CL):
     )
 
 
-def _roll_spiral_denominator(lv, lp, nv, np_, c_, CL):
+def _roll_spiral_denominator(
+    lv: np.ndarray | float,
+    lp: np.ndarray | float,
+    nv: np.ndarray | float,
+    np_: np.ndarray | float,
+    c_: np.ndarray | float,
+    CL: np.ndarray | float,
+) -> np.ndarray:
     return (-np.asarray(lp, float)) * nv + (-np.asarray(lv, float)) * (c_ * CL / 2 - np_)
 
 
-def roll_subsidence(lv, lp, nv, np_, a_, c_, CL):
+def roll_subsidence(
+    lv: np.ndarray | float,
+    lp: np.ndarray | float,
+    nv: np.ndarray | float,
+    np_: np.ndarray | float,
+    a_: np.ndarray | float,
+    c_: np.ndarray | float,
+    CL: np.ndarray | float,
+) -> np.ndarray:
     """Roll subsidence (eq. 12): Lambda_rs = -[(-lp) nv + (-lv)(c_ CL/2 - np)] / (a_ nv).
 
     NaN where nv = 0.
@@ -109,7 +145,16 @@ def roll_subsidence(lv, lp, nv, np_, a_, c_, CL):
     return np.where(nv != 0, value, np.nan)
 
 
-def spiral(lv, lp, lr, nv, np_, nr, c_, CL):
+def spiral(
+    lv: np.ndarray | float,
+    lp: np.ndarray | float,
+    lr: np.ndarray | float,
+    nv: np.ndarray | float,
+    np_: np.ndarray | float,
+    nr: np.ndarray | float,
+    c_: np.ndarray | float,
+    CL: np.ndarray | float,
+) -> np.ndarray:
     """Spiral (eq. 13): Lambda_sm = -(CL/2)(lv nr - lr nv) / [(-lp) nv + (-lv)(c_ CL/2 - np)].
 
     NaN where the denominator is zero.
@@ -141,7 +186,14 @@ def _divide(roots_nd: np.ndarray, t_star: np.ndarray) -> np.ndarray:
         return (roots_nd.real / t_star[:, None]) + 1j * (roots_nd.imag / t_star[:, None])
 
 
-def asymptotic_arrays(roots_nd, t_star, exact: dict | None, omega=None, zeta=None, reason: str = "") -> dict:
+def asymptotic_arrays(
+    roots_nd: np.ndarray,
+    t_star: np.ndarray,
+    exact: dict | None,
+    omega: np.ndarray | None = None,
+    zeta: np.ndarray | None = None,
+    reason: str = "",
+) -> dict:
     """The notes' approximation to one mode in N conditions (physics.analysis.AsymptoticResult as arrays).
 
     ``defined`` (N,) the roots are finite; ``chars`` characteristics of the approximate roots;

@@ -36,24 +36,31 @@ LONGITUDINAL_ORDER = (
 LATERAL_ORDER = ("Yv", "Yp", "Yr", "Lv", "Nv", "Lp", "Lr", "Np", "Nr")
 
 
-def _turn(c, s, x, z):
+def _turn(c: np.ndarray, s: np.ndarray, x: np.ndarray | float, z: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
     """R (x, z): the components of an x-z vector in the rotated axes, R = [[c, s], [-s, c]]."""
     return c * x + s * z, c * z - s * x
 
 
-def _turn_both(c, s, xx, xz, zx, zz):
+def _turn_both(
+    c: np.ndarray,
+    s: np.ndarray,
+    xx: np.ndarray | float,
+    xz: np.ndarray | float,
+    zx: np.ndarray | float,
+    zz: np.ndarray | float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """R D R^T of D = [[xx, xz], [zx, zz]] (rows turned, then columns), as four arrays."""
     (xx, zx), (xz, zz) = _turn(c, s, xx, zx), _turn(c, s, xz, zz)  # R D: each column turned
     (xx, xz), (zx, zz) = _turn(c, s, xx, xz), _turn(c, s, zx, zz)  # (R D) R^T: each row turned
     return xx, xz, zx, zz
 
 
-def _cos_sin(alpha0):
+def _cos_sin(alpha0: np.ndarray | float) -> tuple[np.ndarray, np.ndarray]:
     alpha0 = np.asarray(alpha0, dtype=float)
     return np.cos(alpha0), np.sin(alpha0)
 
 
-def longitudinal_to_stability(d: dict, alpha0) -> dict:
+def longitudinal_to_stability(d: dict, alpha0: np.ndarray | float) -> dict:
     """Longitudinal dimensional derivatives from body to stability axes.
 
     ``d`` holds all of Xu Xw Xq Xudot Xwdot Zu Zw Zq Zudot Zwdot Mu Mw Mq Mudot Mwdot
@@ -74,7 +81,9 @@ def longitudinal_to_stability(d: dict, alpha0) -> dict:
     return {k: out[k] for k in LONGITUDINAL_ORDER}
 
 
-def lateral_to_stability(d: dict, A, C, E, alpha0) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray]:
+def lateral_to_stability(
+    d: dict, A: np.ndarray | float, C: np.ndarray | float, E: np.ndarray | float, alpha0: np.ndarray | float
+) -> tuple[dict, np.ndarray, np.ndarray, np.ndarray]:
     """Lateral dimensional derivatives and inertias from body to stability axes.
 
     ``d`` holds Yv Yp Yr Lv Lp Lr Nv Np Nr; A, C [mass length^2] roll and yaw

@@ -16,6 +16,7 @@ double amplitude T2 = 0.693/sigma).
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,25 +33,25 @@ REAL_TOLERANCE = 1e-9
 NEUTRAL_TOLERANCE = 1e-10
 
 
-def natural_frequency(eigenvalue):
+def natural_frequency(eigenvalue: complex | np.ndarray) -> np.ndarray | float:
     """omega_n = |lambda|. [rad/s]"""
     return np.abs(eigenvalue)
 
 
-def damping_ratio(eigenvalue):
+def damping_ratio(eigenvalue: complex | np.ndarray) -> np.ndarray | float:
     """zeta = -Re(lambda) / |lambda|. [-]"""
     eigenvalue = np.asarray(eigenvalue, complex)
     with np.errstate(all="ignore"):
         return -eigenvalue.real / np.abs(eigenvalue)
 
 
-def damped_period(eigenvalue):
+def damped_period(eigenvalue: complex | np.ndarray) -> np.ndarray | float:
     """T = 2 pi / |Im(lambda)|; inf for a real root. [s]"""
     with np.errstate(divide="ignore"):
         return 2 * np.pi / np.abs(np.asarray(eigenvalue, complex).imag)
 
 
-def is_real(eigenvalue, tolerance: float = REAL_TOLERANCE):
+def is_real(eigenvalue: complex | np.ndarray, tolerance: float = REAL_TOLERANCE) -> np.ndarray | np.bool_:
     """True where |Im(lambda)| <= tolerance |lambda|."""
     eigenvalue = np.asarray(eigenvalue, complex)
     return np.abs(eigenvalue.imag) <= tolerance * np.abs(eigenvalue)
@@ -88,7 +89,7 @@ class Characteristics:
         return max(z.real for z in self.eigenvalues)
 
 
-def characteristics_stack(roots, member=None, scale=None) -> dict:
+def characteristics_stack(roots: np.ndarray, member: np.ndarray | None = None, scale: np.ndarray | None = None) -> dict:
     """Characteristics of one mode in each of N conditions, as arrays (NaN where a field does not apply).
 
     ``roots`` (N, K) [1/s]; ``member`` (N, K) bool, the roots of the mode (at most two per row; default all).
@@ -114,17 +115,19 @@ def characteristics_stack(roots, member=None, scale=None) -> dict:
     return _characteristics(_prepared(roots, scale), member)
 
 
-def _prepared(roots: np.ndarray, scale) -> tuple[np.ndarray, np.ndarray]:
+def _prepared(roots: np.ndarray, scale: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
     """What characteristics_stack needs of the roots alone, whatever the mode: (real (N, K) bool, snapped (N, K)
     the roots with rounding real parts set to 0 and real roots' Im set to 0)."""
     if scale is not None:
         rounding = np.abs(roots.real) <= NEUTRAL_TOLERANCE * np.asarray(scale, float).reshape(-1, 1)
         roots = np.where(rounding, 1j * roots.imag, roots)
-    real = is_real(roots)
+    real = np.asarray(is_real(roots))
     return real, np.where(real, roots.real + 0j, roots)
 
 
-def characteristics_modes(roots, mode, codes, scale=None) -> dict:
+def characteristics_modes(
+    roots: np.ndarray, mode: np.ndarray, codes: Iterable[int], scale: np.ndarray | None = None
+) -> dict:
     """characteristics_stack of each mode code in ``codes``: code -> arrays, ``mode`` (N, K) the code of each root.
 
     The same arrays as ``characteristics_stack(roots, mode == code, scale)`` for each code, the work on the

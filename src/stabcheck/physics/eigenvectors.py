@@ -52,8 +52,11 @@ GAP = 1e-6
 TINY = 1e-12
 RESIDUAL = 1e-12
 
+# A complex array as (re, im); im None is a real value.
+_Pair = tuple[np.ndarray, np.ndarray | None]
 
-def _mul(x, y):
+
+def _mul(x: _Pair, y: _Pair) -> _Pair:
     """Product of (re, im) pairs; im None is a real value (a product with it costs fewer operations)."""
     xr, xi = x
     yr, yi = y
@@ -66,7 +69,7 @@ def _mul(x, y):
     return xr * yr - xi * yi, xr * yi + xi * yr
 
 
-def _sub(x, y):
+def _sub(x: _Pair, y: _Pair) -> _Pair:
     """x - y on (re, im) pairs."""
     xr, xi = x
     yr, yi = y
@@ -74,7 +77,7 @@ def _sub(x, y):
     return xr - yr, im
 
 
-def _add(x, y):
+def _add(x: _Pair, y: _Pair) -> _Pair:
     """x + y on (re, im) pairs."""
     xr, xi = x
     yr, yi = y
@@ -91,7 +94,7 @@ def _cofactors_of_row3(a: list, lam_re: np.ndarray, lam_im: np.ndarray) -> list:
     det = B_2,c0 m(c1, c2) - B_2,c1 m(c0, c2) + B_2,c2 m(c0, c1), m(p, q) = B_0p B_1q - B_0q B_1p."""
     diagonal = [(a[r][r] - lam_re, -lam_im) for r in range(3)]
 
-    def entry(r: int, c: int):
+    def entry(r: int, c: int) -> _Pair:
         return diagonal[r] if r == c else (a[r][c], None)
 
     minor = {

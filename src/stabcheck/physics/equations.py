@@ -21,14 +21,22 @@ from stabcheck.vocabulary import LATERAL_KEYS, LATERAL_STATE, LONGITUDINAL_KEYS,
 __all__ = ["LATERAL_KEYS", "LATERAL_STATE", "LONGITUDINAL_KEYS", "LONGITUDINAL_STATE"]
 
 
-def _matrix(rows):
+def _matrix(rows: list) -> np.ndarray:
     """Stack nested lists of broadcastable arrays into an array (..., n, n)."""
     arrays = np.broadcast_arrays(*(np.asarray(x, dtype=float) for row in rows for x in row))
     n = len(rows)
     return np.stack(arrays, -1).reshape(arrays[0].shape + (n, n))
 
 
-def longitudinal_matrices(d: dict, m, B, U0, W0, theta0, g):
+def longitudinal_matrices(
+    d: dict,
+    m: np.ndarray | float,
+    B: np.ndarray | float,
+    U0: np.ndarray | float,
+    W0: np.ndarray | float,
+    theta0: np.ndarray | float,
+    g: np.ndarray | float,
+) -> tuple[np.ndarray, np.ndarray]:
     """Mass and stiffness matrices of the longitudinal motion, state (u, w, q, theta).
 
     Parameters
@@ -66,7 +74,17 @@ def longitudinal_matrices(d: dict, m, B, U0, W0, theta0, g):
     return mass, stiffness
 
 
-def lateral_matrices(d: dict, m, A, C, E, U0, W0, theta0, g):
+def lateral_matrices(
+    d: dict,
+    m: np.ndarray | float,
+    A: np.ndarray | float,
+    C: np.ndarray | float,
+    E: np.ndarray | float,
+    U0: np.ndarray | float,
+    W0: np.ndarray | float,
+    theta0: np.ndarray | float,
+    g: np.ndarray | float,
+) -> tuple[np.ndarray, np.ndarray]:
     """Mass and stiffness matrices of the lateral motion, state (v, p, r, phi).
 
     Parameters
@@ -107,7 +125,7 @@ def lateral_matrices(d: dict, m, A, C, E, U0, W0, theta0, g):
 NEAR_SINGULAR = 2.0**-30
 
 
-def state_matrix(mass, stiffness):
+def state_matrix(mass: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
     """x' = M^-1 K x: the state matrix, shape (..., 4, 4) [1/s]; numpy.linalg.LinAlgError for a singular M.
 
     Both mass matrices of this module have the form [[M3, 0], [0, 1]] (the last state is an attitude
@@ -152,6 +170,6 @@ def _bordered(mass: np.ndarray) -> bool:
     return bool(np.all(mass[..., 3, :3] == 0) and np.all(mass[..., :3, 3] == 0) and np.all(mass[..., 3, 3] == 1))
 
 
-def eigen(state):
+def eigen(state: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Eigenvalues [1/s] and unit eigenvectors (columns) of a stack of state matrices."""
     return np.linalg.eig(state)

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -50,7 +50,9 @@ class MotionStack:
     stability_keys: tuple = ()
 
 
-def _solve_rows(mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, errors: dict):
+def _solve_rows(
+    mass: np.ndarray, stiffness: np.ndarray, rows: np.ndarray, errors: dict
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """State matrices M^-1 K of the rows, eigenvalues and eigenvectors (physics.eigenvectors.eig_stack: LAPACK's
     roots, the vectors from them, LAPACK's vectors where those are not accurate); a row that fails gets a benign
     stand-in and its physics.failure.Failure in ``errors`` (row index -> Failure), so it affects no other row."""
@@ -132,7 +134,7 @@ def _phi_over_beta(motion: MotionStack, V: np.ndarray) -> np.ndarray:
 
 
 def analyse_motion(
-    stack: ConditionStack, motion: str, t_star, nd: dict, stability: dict, errors: dict, keep_vectors: bool
+    stack: ConditionStack, motion: str, t_star: np.ndarray, nd: dict, stability: dict, errors: dict, keep_vectors: bool
 ) -> tuple[MotionStack, np.ndarray]:
     n = stack.n
     f = stack.flight
@@ -141,7 +143,7 @@ def analyse_motion(
     every = len(rows) == n
     sel = slice(None) if every else rows
 
-    def pick(x):
+    def pick(x: np.ndarray) -> np.ndarray:
         return x[sel]
 
     d = {k: pick(v) for k, v in stack.block(motion).items()}
@@ -167,6 +169,7 @@ def analyse_motion(
         with np.errstate(all="ignore"):
             targets = np.concatenate([ph_roots / ts[:, None], sp_roots / ts[:, None]], axis=1)
         scales = np.stack([1.0 / V, 1.0 / V, c / (2.0 * V), np.ones_like(V)], 1)
+        formulas: dict[str, tuple[np.ndarray, np.ndarray | None, np.ndarray | None]]
         formulas = {PHUGOID: (ph_roots, ph_omega, ph_zeta), SHORT_PERIOD: (sp_roots, sp_omega, sp_zeta)}
     else:
         ds, A_s, C_s, E_s = axes.lateral_to_stability(d, A, C, E, alpha0)
@@ -227,7 +230,7 @@ def analyse_motion(
     return result, _scatter(bad, rows, n, every, False)
 
 
-def _scatter(values: np.ndarray, rows: np.ndarray, n: int, every: bool, fill=None) -> np.ndarray:
+def _scatter(values: np.ndarray, rows: np.ndarray, n: int, every: bool, fill: bool | None = None) -> np.ndarray:
     """(n, ...) with ``values`` at ``rows`` and ``fill`` (default NaN) elsewhere; ``values`` itself when every row."""
     values = np.asarray(values)
     if every:
@@ -238,7 +241,7 @@ def _scatter(values: np.ndarray, rows: np.ndarray, n: int, every: bool, fill=Non
     return out
 
 
-def _scatter_tree(x, rows, n):
+def _scatter_tree(x: Any, rows: np.ndarray, n: int) -> Any:
     if isinstance(x, dict):
         return {k: _scatter_tree(v, rows, n) for k, v in x.items()}
     if isinstance(x, np.ndarray) and x.ndim >= 1:

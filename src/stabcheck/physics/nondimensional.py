@@ -14,7 +14,9 @@ from __future__ import annotations
 import numpy as np
 
 
-def time_unit(m, rho, V, S):
+def time_unit(
+    m: np.ndarray | float, rho: np.ndarray | float, V: np.ndarray | float, S: np.ndarray | float
+) -> np.ndarray:
     """t* = m / (rho V S). [s]
 
     m [kg or slug], rho [kg/m^3 or slug/ft^3], V true airspeed [m/s or ft/s],
@@ -23,7 +25,14 @@ def time_unit(m, rho, V, S):
     return np.asarray(m, float) / (np.asarray(rho, float) * V * S)
 
 
-def lift_coefficient(m, g, gamma0, rho, V, S):
+def lift_coefficient(
+    m: np.ndarray | float,
+    g: np.ndarray | float,
+    gamma0: np.ndarray | float,
+    rho: np.ndarray | float,
+    V: np.ndarray | float,
+    S: np.ndarray | float,
+) -> np.ndarray:
     """Trim lift coefficient CL = 2 m g cos(gamma0) / (rho V^2 S). [-]
 
     gamma0 is the flight-path angle [rad].
@@ -31,7 +40,15 @@ def lift_coefficient(m, g, gamma0, rho, V, S):
     return 2.0 * m * g * np.cos(gamma0) / (rho * np.asarray(V, float) ** 2 * S)
 
 
-def longitudinal_parameters(d: dict, m, B, rho, V, S, c) -> dict:
+def longitudinal_parameters(
+    d: dict,
+    m: np.ndarray | float,
+    B: np.ndarray | float,
+    rho: np.ndarray | float,
+    V: np.ndarray | float,
+    S: np.ndarray | float,
+    c: np.ndarray | float,
+) -> dict:
     """xu xw zu zw xq zq mu mw mq mwdot, the inertia ratio b_ = B/(m c^2) and mu_c = m/(rho S c).
 
     With q* = rho V S: xu = Xu/q*, xq = Xq/(q* c), mq = Mq/(q* c^2),
@@ -54,7 +71,16 @@ def longitudinal_parameters(d: dict, m, B, rho, V, S, c) -> dict:
     }
 
 
-def lateral_parameters(d: dict, m, A, C, rho, V, S, b) -> dict:
+def lateral_parameters(
+    d: dict,
+    m: np.ndarray | float,
+    A: np.ndarray | float,
+    C: np.ndarray | float,
+    rho: np.ndarray | float,
+    V: np.ndarray | float,
+    S: np.ndarray | float,
+    b: np.ndarray | float,
+) -> dict:
     """yv yp yr lv nv lp lr np nr, inertia ratios a_ = A/(m b^2), c_ = C/(m b^2), mu_s = m/(rho S b).
 
     With q* = rho V S and the span b (the notes' s): yv = Yv/q*, lv = Lv/(q* b),

@@ -72,7 +72,7 @@ def lateral_scales(V: float, b: float) -> np.ndarray:
     return np.array([1.0 / V, b / (2.0 * V), b / (2.0 * V), 1.0])
 
 
-def normalised_components(vector, scales, names) -> dict:
+def normalised_components(vector: np.ndarray, scales: np.ndarray, names: tuple[str, ...]) -> dict:
     """Each scaled component divided by the largest one: name -> Ratio (magnitude, phase [deg])."""
     scaled = np.asarray(vector, complex) * np.asarray(scales, float)
     reference = scaled[int(np.argmax(np.abs(scaled)))]
@@ -81,7 +81,7 @@ def normalised_components(vector, scales, names) -> dict:
     return {name: _ratio(complex(z / reference)) for name, z in zip(names, scaled, strict=True)}
 
 
-def phi_over_beta(vector, V):
+def phi_over_beta(vector: np.ndarray, V: float | np.ndarray) -> complex | np.ndarray:
     """phi/beta of lateral eigenvectors (v, p, r, phi) on the last axis, with beta = v/V. [rad/rad]
 
     The Dutch roll's roll-to-sideslip ratio; MIL-F-8785C limits use |phi/beta|.
@@ -96,7 +96,7 @@ def phi_over_beta(vector, V):
     return complex(ratio) if ratio.ndim == 0 else ratio
 
 
-def speed_over_pitch(vector, V: float) -> complex:
+def speed_over_pitch(vector: np.ndarray, V: float) -> complex:
     """(u/V)/theta of a longitudinal eigenvector (u, w, q, theta). [1/rad]
 
     The phugoid's speed change per radian of pitch attitude. V true airspeed.
@@ -105,7 +105,7 @@ def speed_over_pitch(vector, V: float) -> complex:
     return (u / V) / theta if theta != 0 else complex(math.inf, 0.0)
 
 
-def mode_shape(name: str, eigenvalue: complex, vector, motion: str, V: float, length: float) -> ModeShape:
+def mode_shape(name: str, eigenvalue: complex, vector: np.ndarray, motion: str, V: float, length: float) -> ModeShape:
     """The shape of one mode from the eigenvector of ``eigenvalue``.
 
     motion: "longitudinal" (state u, w, q, theta; length = mean chord c) or
@@ -119,7 +119,7 @@ def mode_shape(name: str, eigenvalue: complex, vector, motion: str, V: float, le
         components = normalised_components(vector, lateral_scales(V, length), LATERAL_COMPONENTS)
     ratios = {}
     if name == DUTCH_ROLL:
-        ratios["phi/beta"] = _ratio(phi_over_beta(vector, V))
+        ratios["phi/beta"] = _ratio(complex(phi_over_beta(vector, V)))
     elif name == PHUGOID:
         ratios["u/V per theta"] = _ratio(speed_over_pitch(vector, V))
     return ModeShape(complex(eigenvalue), components, {k: v for k, v in ratios.items() if v is not None})

@@ -26,7 +26,9 @@ References: docs/physics.md §1.1-1.6; the modules named above.
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -38,6 +40,11 @@ from stabcheck.physics.failure import NOT_FINITE, Failure
 from stabcheck.physics.identification import MODE_CODE
 from stabcheck.physics.motion_stack import analyse_motion
 from stabcheck.vocabulary import LATERAL_KEYS, LONGITUDINAL_KEYS, MOTION_OF, MOTIONS
+
+if TYPE_CHECKING:
+    from stabcheck.model import FlightCondition
+    from stabcheck.physics.analysis import ConditionAnalysis
+    from stabcheck.physics.characteristics import Characteristics
 
 # Default chunk: conditions analysed together, so memory does not grow with N.
 CHUNK = 8_192
@@ -70,14 +77,16 @@ class ConditionStack:
     def __len__(self) -> int:
         return self.n
 
-    def __getattr__(self, name):
+    def __getattr__(self, name: str) -> np.ndarray:
         flight = self.__dict__.get("flight")
         if flight is not None and name in flight:
             return flight[name]
         raise AttributeError(name)
 
     @classmethod
-    def from_arrays(cls, derivatives: dict, conditions=None, **flight) -> ConditionStack:
+    def from_arrays(
+        cls, derivatives: dict, conditions: tuple | None = None, **flight: float | np.ndarray
+    ) -> ConditionStack:
         """A stack from arrays: ``derivatives`` motion -> {key: (N,)} (a motion absent: not given or None),
         ``flight`` the FLIGHT_FIELDS as scalars or (N,) arrays (broadcast)."""
         n = max(np.size(v) for v in [*flight.values(), *(x for d in derivatives.values() if d for x in d.values())])
@@ -96,7 +105,7 @@ class ConditionStack:
         return cls(values, blocks, present, conditions)
 
     @classmethod
-    def from_conditions(cls, conditions) -> ConditionStack:
+    def from_conditions(cls, conditions: Iterable[FlightCondition]) -> ConditionStack:
         """A stack of model.FlightCondition objects, in order."""
         conditions = tuple(conditions)
         n = len(conditions)
@@ -143,7 +152,7 @@ class ConditionStack:
         """The derivatives of one motion: key -> (N,)."""
         return {k: self.derivatives[motion][:, j] for j, k in enumerate(KEYS[motion])}
 
-    def condition(self, i: int):
+    def condition(self, i: int) -> FlightCondition:
         """The model.FlightCondition of row i (built from the arrays for a generated stack)."""
         if self.conditions is not None:
             return self.conditions[i]
@@ -201,7 +210,7 @@ class StackAnalysis:
             return Failure(NOT_FINITE, self.non_finite[i])
         return None
 
-    def view(self, i: int):
+    def view(self, i: int) -> ConditionAnalysis:
         """The physics.analysis.ConditionAnalysis of row i, built from the arrays."""
         from stabcheck.physics.analysis import condition_view
 
@@ -284,13 +293,13 @@ def _non_finite(sa: StackAnalysis) -> dict:
     return out
 
 
-def chunks(n: int, size: int = CHUNK):
+def chunks(n: int, size: int = CHUNK) -> Iterator[tuple[int, int]]:
     """(start, stop) of consecutive chunks of at most ``size`` rows."""
     for start in range(0, n, max(int(size), 1)):
         yield start, min(start + size, n)
 
 
-def characteristics_of(sa: StackAnalysis, name: str, i: int):
+def characteristics_of(sa: StackAnalysis, name: str, i: int) -> Characteristics | None:
     """The exact Characteristics view of mode ``name`` in row i, None when the mode was not found."""
     m = sa.motions.get(MOTION_OF[name])
     if m is None:

@@ -8,10 +8,16 @@ reports are the eigenvalues of these A.
 from __future__ import annotations
 
 import math
+import os
+from collections.abc import Iterator
+from typing import TYPE_CHECKING, BinaryIO, cast
 
 import numpy as np
 
 from stabcheck.physics import equations
+
+if TYPE_CHECKING:
+    from stabcheck.model import Aircraft, FlightCondition
 
 MOTIONS = ("longitudinal", "lateral")
 SHORT = {"longitudinal": "long", "lateral": "lat"}
@@ -25,7 +31,7 @@ def state_units(motion: str, units: str = "SI") -> tuple[str, ...]:
     return (speed, speed, "rad/s", "rad") if motion == "longitudinal" else (speed, "rad/s", "rad/s", "rad")
 
 
-def state_matrices(condition, units: str = "SI") -> dict:
+def state_matrices(condition: FlightCondition, units: str = "SI") -> dict:
     """{motion: (A [1/s, mixed as the states' units], state names, state units)} of one FlightCondition.
 
     Motions the condition does not give are absent. U0 = V cos alpha0, W0 = V sin alpha0,
@@ -35,23 +41,28 @@ def state_matrices(condition, units: str = "SI") -> dict:
     U0, W0 = c.V * math.cos(c.alpha0), c.V * math.sin(c.alpha0)
     theta0 = c.alpha0 + c.gamma0
     out = {}
+    # The loader requires B with a longitudinal block and A, C with a lateral one (io.aircraft_file._mass_valid).
     if c.longitudinal is not None:
-        matrices = equations.longitudinal_matrices(c.longitudinal, mass.m, mass.B, U0, W0, theta0, c.g)
+        matrices = equations.longitudinal_matrices(c.longitudinal, mass.m, cast(float, mass.B), U0, W0, theta0, c.g)
         out["longitudinal"] = (equations.state_matrix(*matrices), STATES["longitudinal"])
     if c.lateral is not None:
-        matrices = equations.lateral_matrices(c.lateral, mass.m, mass.A, mass.C, mass.E, U0, W0, theta0, c.g)
+        matrices = equations.lateral_matrices(
+            c.lateral, mass.m, cast(float, mass.A), cast(float, mass.C), mass.E, U0, W0, theta0, c.g
+        )
         out["lateral"] = (equations.state_matrix(*matrices), STATES["lateral"])
     return {motion: (A, names, state_units(motion, units)) for motion, (A, names) in out.items()}
 
 
-def _systems(aircraft):
+def _systems(
+    aircraft: Aircraft,
+) -> Iterator[tuple[int, FlightCondition, str, np.ndarray, tuple[str, ...], tuple[str, ...]]]:
     """(1-based condition number, condition, motion, A, names, units) for every condition and motion of a file."""
     for n, condition in enumerate(aircraft.conditions, 1):
         for motion, (A, names, units) in state_matrices(condition, aircraft.units).items():
             yield n, condition, motion, A, names, units
 
 
-def as_json(aircraft) -> dict:
+def as_json(aircraft: Aircraft) -> dict:
     """Plain JSON values: per condition, per motion, A (rows), state names and units, and the axes."""
     conditions = []
     for n, condition in enumerate(aircraft.conditions, 1):
@@ -63,7 +74,7 @@ def as_json(aircraft) -> dict:
     return {"aircraft": aircraft.name, "units": aircraft.units, "equation": "x' = A x", "conditions": conditions}
 
 
-def matlab_variables(aircraft) -> dict:
+def matlab_variables(aircraft: Aircraft) -> dict:
     """The variables of the .mat file: ``A_long_<n>``, ``A_lat_<n>`` (n = condition number from 1),
     ``states_long``, ``states_lat``, ``units_long``, ``units_lat`` (cell arrays of text) and
     ``conditions`` (cell array of the condition names, in order)."""
@@ -76,7 +87,7 @@ def matlab_variables(aircraft) -> dict:
     return variables
 
 
-def write_mat(aircraft, target) -> None:
+def write_mat(aircraft: Aircraft, target: str | os.PathLike[str] | BinaryIO) -> None:
     """Write matlab_variables to ``target`` (a path or a binary file) through scipy.io.savemat.
 
     In MATLAB: ``load navion.mat; eig(A_long_1)``.
@@ -86,7 +97,7 @@ def write_mat(aircraft, target) -> None:
     savemat(target, matlab_variables(aircraft), oned_as="row")
 
 
-def _matrix_source(A) -> str:
+def _matrix_source(A: np.ndarray) -> str:
     rows = ",\n        ".join("[" + ", ".join(repr(float(x)) for x in row) + "]" for row in np.asarray(A))
     return f"np.array([\n        {rows},\n    ])"
 
@@ -100,7 +111,7 @@ def system_name(number: int, motion: str) -> str:
     return f"condition_{number}_{motion}"
 
 
-def python_source(aircraft) -> str:
+def python_source(aircraft: Aircraft) -> str:
     """Python source that builds one python-control ``ss`` object per condition and motion.
 
     B = zeros((4, 1)), C = eye(4), D = zeros((4, 1)): the free motion, every state an

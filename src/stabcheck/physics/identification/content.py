@@ -48,7 +48,7 @@ def content_stack(vectors: np.ndarray, motion: str) -> dict:
     """
     a = np.abs(vectors)
 
-    def fraction(x, y):
+    def fraction(x: np.ndarray, y: np.ndarray) -> np.ndarray:
         total = x + y
         with np.errstate(invalid="ignore", divide="ignore"):
             return np.where(total > 0, x / np.where(total > 0, total, 1.0), 0.5)
@@ -58,7 +58,7 @@ def content_stack(vectors: np.ndarray, motion: str) -> dict:
     return {"sideslip": fraction(a[:, 0, :], a[:, 3, :]), "yaw": fraction(a[:, 2, :], a[:, 1, :])}
 
 
-def content_fractions(vector, motion: str) -> dict:
+def content_fractions(vector: np.ndarray, motion: str) -> dict:
     """Content fractions of one scaled eigenvector (4 states), as floats (see content_stack)."""
     fractions = content_stack(np.asarray(vector, complex).reshape(1, 4, 1), motion)
     return {k: float(v[0, 0]) for k, v in fractions.items()}

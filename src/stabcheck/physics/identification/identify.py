@@ -39,6 +39,7 @@ physics.identification; the Assignment of one condition, with its messages, is r
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -50,6 +51,9 @@ from stabcheck.physics.identification.pairs import partners
 from stabcheck.physics.identification.patterns import DISTANCE_INDEX, in_modes, pattern_tables
 from stabcheck.physics.identification.words import NEAR_REPEATED, words_stack
 from stabcheck.vocabulary import LATERAL, LATERAL_MODES, LONGITUDINAL, LONGITUDINAL_MODES
+
+if TYPE_CHECKING:
+    from stabcheck.physics.identification.readings import Assignment
 
 # Names other modules read from here (the codes and words are mode_codes').
 __all__ = [
@@ -110,7 +114,7 @@ class StackAssignment:
         """(24, 4): every reading's mode code per root of row ``i``."""
         return self.pattern_codes[self.pattern[i]]
 
-    def assignment(self, i: int):
+    def assignment(self, i: int) -> Assignment:
         """The per-condition physics.identification.readings.Assignment of row ``i``, with its messages."""
         from stabcheck.physics.identification.readings import _assignment_of
 
@@ -200,7 +204,9 @@ def _reading_costs(
     return valid, cost
 
 
-def identify_stack(motion: str, roots, vectors=None, targets=None) -> StackAssignment:
+def identify_stack(
+    motion: str, roots: np.ndarray, vectors: np.ndarray | None = None, targets: np.ndarray | None = None
+) -> StackAssignment:
     """Name the roots of N conditions of one motion at once (docs/physics.md §1.6).
 
     motion: LONGITUDINAL or LATERAL; roots (N, 4) [1/s]; vectors (N, 4, 4)

@@ -11,7 +11,7 @@ import numpy as np
 from stabcheck.physics.characteristics import REAL_TOLERANCE
 
 
-def split_roots(roots) -> tuple[list[tuple[int, int]], list[int]]:
+def split_roots(roots: np.ndarray) -> tuple[list[tuple[int, int]], list[int]]:
     """Conjugate pairs (index of Im > 0, index of Im < 0) and real roots, by index."""
     roots = np.asarray(roots, complex)
     partner = partners(roots[None, :])[0]

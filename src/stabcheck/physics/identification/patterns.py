@@ -10,6 +10,7 @@ roots are paired (the pairing pattern), so physics.identification.identify build
 from __future__ import annotations
 
 import itertools
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -25,7 +26,7 @@ _COMBINE[Mode.PHUGOID, Mode.SHORT_PERIOD] = _COMBINE[Mode.SHORT_PERIOD, Mode.PHU
 _COMBINE[Mode.ROLL_SUBSIDENCE, Mode.SPIRAL] = _COMBINE[Mode.SPIRAL, Mode.ROLL_SUBSIDENCE] = Mode.ROLL_SPIRAL
 
 
-def in_modes(codes: np.ndarray, modes) -> np.ndarray:
+def in_modes(codes: np.ndarray, modes: Iterable[int]) -> np.ndarray:
     """codes in ``modes`` (np.isin by a lookup table)."""
     table = np.zeros(7, bool)
     table[list(modes)] = True

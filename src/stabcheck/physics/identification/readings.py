@@ -57,13 +57,13 @@ def _root(z: complex) -> str:
     return f"{z.real:.4g}" if abs(z.imag) <= REAL_TOLERANCE * abs(z) else f"{z.real:.4g}{z.imag:+.4g}j"
 
 
-def _groups(codes, motion: str) -> dict:
+def _groups(codes: np.ndarray, motion: str) -> dict:
     """Mode name -> tuple of root indices (ascending), in the motion's mode order."""
     order = (*BASE[motion], COUPLED_CODE[motion])
     return {MODE_NAMES[c]: tuple(int(i) for i in np.flatnonzero(codes == c)) for c in order if (codes == c).any()}
 
 
-def describe_reading(roots, codes, motion: str) -> str:
+def describe_reading(roots: np.ndarray, codes: np.ndarray, motion: str) -> str:
     """A reading in words, each mode with its roots and stability verdict."""
     parts = []
     for name, indices in _groups(np.asarray(codes), motion).items():
@@ -99,7 +99,7 @@ def _assignment_of(stack: StackAssignment, i: int) -> Assignment:
     return Assignment(modes=modes, identification=words, ambiguous=ambiguous, notes=notes)
 
 
-def _word_notes(roots, modes: dict, words: dict, motion: str) -> dict:
+def _word_notes(roots: np.ndarray, modes: dict, words: dict, motion: str) -> dict:
     notes = {}
     for name, word in words.items():
         indices = modes.get(name, ())
@@ -127,7 +127,14 @@ def _word_notes(roots, modes: dict, words: dict, motion: str) -> dict:
 # --- one condition, the interface analysis.py uses --------------------------------------------------------------
 
 
-def _single(roots, vectors, asymptotic, scales, motion: str, mode_names) -> Assignment:
+def _single(
+    roots: np.ndarray,
+    vectors: np.ndarray | None,
+    asymptotic: dict | None,
+    scales: np.ndarray | None,
+    motion: str,
+    mode_names: tuple[str, ...],
+) -> Assignment:
     roots = np.asarray(roots, complex)
     if not np.all(np.isfinite(roots)):
         return Assignment(unidentified=tuple(range(len(roots))), note="the exact roots are not finite")
@@ -144,7 +151,7 @@ def _single(roots, vectors, asymptotic, scales, motion: str, mode_names) -> Assi
     return identify_stack(motion, roots[None], scaled, np.array([targets])).assignment(0)
 
 
-def _ordering_targets(roots, motion: str) -> dict:
+def _ordering_targets(roots: np.ndarray, motion: str) -> dict:
     """Stand-in asymptotic roots when none are given: the normal pattern by ordering.
 
     Longitudinal: the two slower roots (by |lambda|) are the phugoid's. Lateral:
@@ -160,7 +167,12 @@ def _ordering_targets(roots, motion: str) -> dict:
     return {DUTCH_ROLL: roots[dutch], ROLL_SUBSIDENCE: roots[rest[-1:]], SPIRAL: roots[rest[:1]]}
 
 
-def identify_longitudinal(roots, vectors=None, asymptotic=None, scales=None) -> Assignment:
+def identify_longitudinal(
+    roots: np.ndarray,
+    vectors: np.ndarray | None = None,
+    asymptotic: dict | None = None,
+    scales: np.ndarray | None = None,
+) -> Assignment:
     """Phugoid and short period (or the third oscillatory mode) from the four longitudinal roots.
 
     roots [1/s]; vectors: eigenvectors as columns, state (u, w, q, theta);
@@ -173,7 +185,12 @@ def identify_longitudinal(roots, vectors=None, asymptotic=None, scales=None) -> 
     return _single(roots, vectors, asymptotic, scales, LONGITUDINAL, LONGITUDINAL_MODES)
 
 
-def identify_lateral(roots, vectors=None, asymptotic=None, scales=None) -> Assignment:
+def identify_lateral(
+    roots: np.ndarray,
+    vectors: np.ndarray | None = None,
+    asymptotic: dict | None = None,
+    scales: np.ndarray | None = None,
+) -> Assignment:
     """Dutch roll, roll subsidence and spiral (or the roll-spiral oscillation) from the four lateral roots.
 
     roots [1/s]; vectors: eigenvectors as columns, state (v, p, r, phi);

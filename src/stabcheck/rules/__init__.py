@@ -14,6 +14,9 @@ To add a rule: declare it (in rules/notes.py, or a module of its own listed in
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
+
 from stabcheck import config as _config
 from stabcheck.rules import notes
 from stabcheck.rules.base import Check, Rule
@@ -28,6 +31,10 @@ from stabcheck.rules.mil import (
 from stabcheck.rules.mil import spiral as mil_spiral
 from stabcheck.rules.mil.levels import Grading, GradingStack
 from stabcheck.rules.safety import enforce_safety
+
+if TYPE_CHECKING:
+    from stabcheck.rules.base import AnalysisView
+    from stabcheck.rules.inputs import RuleInputs
 
 RULES: tuple[Rule, ...] = (
     *notes.RULES,
@@ -44,7 +51,7 @@ REGISTRY: dict[str, Rule] = {rule.id: rule for rule in RULES}
 __all__ = ["REGISTRY", "RULES", "Check", "Grading", "GradingStack", "Rule", "evaluate_rules", "needs"]
 
 
-def evaluate_rules(inputs, config: _config.Config, grading: GradingStack) -> list:
+def evaluate_rules(inputs: RuleInputs, config: _config.Config, grading: GradingStack) -> list:
     """Every rule of ``config`` on N conditions (rules.inputs.RuleInputs), then the safety post-check of
     docs/physics.md §1.6 (rules/safety.py): one rules.base.Verdicts per rule, in the configuration's order."""
     verdicts = [
@@ -54,11 +61,11 @@ def evaluate_rules(inputs, config: _config.Config, grading: GradingStack) -> lis
     return enforce_safety(inputs, verdicts)
 
 
-def checks_of(verdicts: list, i: int, analysis, config: _config.Config, grading: Grading) -> list[Check]:
+def checks_of(verdicts: list, i: int, analysis: AnalysisView, config: _config.Config, grading: Grading) -> list[Check]:
     """The Check views of row ``i`` (messages written now); ``analysis`` is the row's ConditionAnalysis."""
     return [v.check(i, analysis, options, grading) for v, options in zip(verdicts, config.rules.values(), strict=True)]
 
 
-def needs(rule_ids) -> set:
+def needs(rule_ids: Iterable[str]) -> set:
     """The inputs (``class``, ``category``, ``CLa``) that the graded rules among ``rule_ids`` need."""
     return {item for rule_id in rule_ids for item in REGISTRY[rule_id].needs}

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
@@ -25,6 +26,19 @@ from stabcheck.vocabulary import (
     SPIRAL,
     THIRD_OSCILLATORY,
 )
+
+if TYPE_CHECKING:
+    from stabcheck.rules.inputs import RuleInputs
+    from stabcheck.rules.mil.levels import Grading
+
+
+class AnalysisView(Protocol):
+    """What a message reads of a condition's physics.analysis.ConditionAnalysis (a view that builds it when first
+    read will do)."""
+
+    @property
+    def modes(self) -> dict: ...
+
 
 # Case codes every rule shares (rule-specific cases are >= 0).
 ABSENT = -1  # the motion is absent from the file: not evaluated
@@ -154,7 +168,16 @@ class Verdicts:
         return self.units.index(unit)
 
     def set(
-        self, mask, passed=None, value=None, limit=None, margin=None, level=None, case=None, unit="", margin_unit=""
+        self,
+        mask: np.ndarray,
+        passed: np.ndarray | float | None = None,
+        value: np.ndarray | float | None = None,
+        limit: np.ndarray | float | None = None,
+        margin: np.ndarray | float | None = None,
+        level: np.ndarray | float | None = None,
+        case: np.ndarray | float | None = None,
+        unit: str | None = "",
+        margin_unit: str | None = "",
     ) -> None:
         """Fill the rows of ``mask`` (arrays or scalars; an omitted field is left as it is)."""
         mask = np.asarray(mask, bool)
@@ -178,7 +201,7 @@ class Verdicts:
     def n(self) -> int:
         return len(self.passed)
 
-    def check(self, i: int, analysis, options: dict, grading) -> Check:
+    def check(self, i: int, analysis: AnalysisView, options: dict, grading: Grading) -> Check:
         """The Check view of row i, its message written now (``analysis``: the row's ConditionAnalysis)."""
         case = int(self.case[i])
         rule = self.rule
@@ -208,7 +231,7 @@ class Verdicts:
         )
 
 
-def shared_message(rule: Rule, case: int, analysis) -> str:
+def shared_message(rule: Rule, case: int, analysis: AnalysisView) -> str:
     """The messages of the shared cases: motion absent, mode not identified, mode ambiguous."""
     mode = rule.mode
     if case == ABSENT:
@@ -216,12 +239,13 @@ def shared_message(rule: Rule, case: int, analysis) -> str:
         return f"not evaluated: the file gives no {motion} derivatives"
     assert mode is not None  # only rules that judge a mode find it missing
     result = analysis.modes.get(mode)
+    assert result is not None  # a mode not found or ambiguous has its result, with the note
     if case == NOT_FOUND:
         return f"{LABEL[mode]} not identified: {result.note or 'the roots could not be assigned'}"
     return f"{LABEL[mode]} not identified: {result.note or 'ambiguous roots'}"
 
 
-def select(mask, a: dict, b: dict) -> dict:
+def select(mask: np.ndarray, a: dict, b: dict) -> dict:
     """Characteristics arrays of ``a`` where ``mask``, else of ``b``."""
     out = {}
     for k, x in b.items():
@@ -230,7 +254,7 @@ def select(mask, a: dict, b: dict) -> dict:
     return out
 
 
-def find_mode(inputs, rule: Rule, limit=np.nan) -> tuple[Verdicts, np.ndarray, dict, np.ndarray]:
+def find_mode(inputs: RuleInputs, rule: Rule, limit: float = np.nan) -> tuple[Verdicts, np.ndarray, dict, np.ndarray]:
     """The rows where the rule can judge its mode, the judged mode's characteristics, and whether it is the
     coupled roll-spiral pair (docs/physics.md §1.6: the roll and spiral rules judge the pair when the two have joined).
 
@@ -254,7 +278,7 @@ def find_mode(inputs, rule: Rule, limit=np.nan) -> tuple[Verdicts, np.ndarray, d
     return v, ~(absent | not_found | ambiguous), chars, coupled
 
 
-def stability_margin(inputs, rule: Rule, chars: dict, coupled) -> tuple[np.ndarray, np.ndarray]:
+def stability_margin(inputs: RuleInputs, rule: Rule, chars: dict, coupled: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The largest Re(lambda) [1/s] of the judged mode, or of the third oscillatory mode that took one of its
     roots when that one is larger; and the message suffix code: 0 none, 1 roll-spiral pair, 2 third mode.
 

@@ -20,6 +20,8 @@ Sources, lecture notes:
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -35,22 +37,27 @@ from stabcheck.rules.base import (
 )
 from stabcheck.vocabulary import DUTCH_ROLL, LABEL, PHUGOID, ROLL_SPIRAL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
 
+if TYPE_CHECKING:
+    from stabcheck.rules.base import AnalysisView
+    from stabcheck.rules.inputs import RuleInputs
+    from stabcheck.rules.mil.levels import Grading, GradingStack
+
 LN2 = math.log(2.0)
 # cases
 JUDGED, DIVERGENT, NOT_OSCILLATORY, NO_DOUBLE = 0, 1, 2, 3
 
 
-def _pass(ok, test) -> np.ndarray:
+def _pass(ok: np.ndarray, test: np.ndarray) -> np.ndarray:
     return np.where(test, PASS, FAIL)
 
 
-def real_part(strict: bool):
+def real_part(strict: bool) -> tuple[Callable[..., Verdicts], Callable[..., str]]:
     """The mode's largest Re(lambda) [1/s] against the limit: ``strict`` needs < (a neutral mode fails), else <=.
 
     Margin: limit - max Re(lambda) [1/s] (docs/rules.md §6, -max Re lambda for the limit 0).
     """
 
-    def evaluate(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
+    def evaluate(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack | None = None) -> Verdicts:
         limit = float(options["limit"])
         v, ok, chars, coupled = find_mode(inputs, rule, limit)
         sigma, suffix = stability_margin(inputs, rule, chars, coupled)
@@ -69,7 +76,7 @@ def real_part(strict: bool):
         v.extra["suffix"] = suffix
         return v
 
-    def message(v: Verdicts, i: int, analysis, options: dict, grading=None) -> str:
+    def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading | None = None) -> str:
         sigma, limit, passed = float(v.value[i]), float(v.limit[i]), v.passed[i] == PASS
         relation = ("<" if passed else "≥") if strict else ("≤" if passed else ">")
         return f"Re λ = {sigma:.3g} 1/s {relation} {limit:g}{SUFFIX[v.extra['suffix'][i]]}"
@@ -77,7 +84,7 @@ def real_part(strict: bool):
     return evaluate, message
 
 
-def damped_period(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
+def damped_period(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack | None = None) -> Verdicts:
     """Damped period >= limit [s]; a non-oscillatory mode passes (noted) unless divergent.
 
     Margin: 2 pi / limit - omega_d [rad/s], omega_d = 0 for real roots (docs/rules.md §6).
@@ -113,7 +120,9 @@ def damped_period(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
     return v
 
 
-def damped_period_message(v: Verdicts, i: int, analysis, options: dict, grading=None) -> str:
+def damped_period_message(
+    v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading | None = None
+) -> str:
     rule = v.rule
     case = v.case[i]
     if case == DIVERGENT:
@@ -124,7 +133,7 @@ def damped_period_message(v: Verdicts, i: int, analysis, options: dict, grading=
     return f"period {period:.3g} s {'≥' if v.passed[i] == PASS else '<'} {limit:g} s"
 
 
-def roll_damping(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
+def roll_damping(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack | None = None) -> Verdicts:
     """lp = Lp / (rho V S b^2) < limit [-], stability axes, so the value reads the same in every unit system.
 
     Margin: limit - lp [-].
@@ -147,12 +156,14 @@ def roll_damping(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
     return v
 
 
-def roll_damping_message(v: Verdicts, i: int, analysis, options: dict, grading=None) -> str:
+def roll_damping_message(
+    v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading | None = None
+) -> str:
     lp, limit = float(v.value[i]), float(v.limit[i])
     return f"lp = {lp:.3g} {'<' if v.passed[i] == PASS else '≥'} {limit:g}"
 
 
-def time_to_double(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
+def time_to_double(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack | None = None) -> Verdicts:
     """Stable or neutral, or time to double T2 = ln 2 / lambda >= limit [s].
 
     Margin: ln 2 / limit - lambda [1/s] (docs/rules.md §6).
@@ -176,7 +187,9 @@ def time_to_double(inputs, rule: Rule, options: dict, grading=None) -> Verdicts:
     return v
 
 
-def time_to_double_message(v: Verdicts, i: int, analysis, options: dict, grading=None) -> str:
+def time_to_double_message(
+    v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading | None = None
+) -> str:
     coupled = bool(v.extra["coupled"][i])  # the roll and spiral have joined: judged on the pair (docs/physics.md §1.6)
     sigma = float(v.extra["sigma"][i])
     if v.case[i] == NO_DOUBLE:

@@ -29,6 +29,10 @@ shortfall, so both parts read in one unit); a divergent Dutch roll (no
 frequency): -max Re(lambda) [1/s]; |phi/beta|_d unknown: none.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, overload
+
 import numpy as np
 
 from stabcheck.rules.base import Rule, find_mode, frequency_and_damping
@@ -44,11 +48,33 @@ from stabcheck.rules.mil.levels import (
 )
 from stabcheck.vocabulary import DUTCH_ROLL
 
+if TYPE_CHECKING:
+    from stabcheck.rules.base import AnalysisView, Verdicts
+    from stabcheck.rules.inputs import RuleInputs
+    from stabcheck.rules.mil.levels import Grading
+
+
 JUDGED, DIVERGENT, NO_RATIO = 0, 1, 2
 CLASS_III = 3  # index of "III" in vocabulary.CLASSES
 
 
-def required_damping(options: dict, grading, level: int, omega, coupling):
+@overload
+def required_damping(
+    options: dict, grading: GradingStack, level: int, omega: np.ndarray, coupling: np.ndarray
+) -> np.ndarray: ...
+
+
+@overload
+def required_damping(options: dict, grading: Grading, level: int, omega: float, coupling: float) -> float: ...
+
+
+def required_damping(
+    options: dict,
+    grading: Grading | GradingStack,
+    level: int,
+    omega: float | np.ndarray,
+    coupling: float | np.ndarray,
+) -> float | np.ndarray:
     """(N,) the governing minimum zeta_d of ``level``: max(zeta_min, (zeta omega)_min / omega_nd), Class III cap.
 
     ``coupling`` = omega_nd^2 |phi/beta|_d [(rad/s)^2] raises (zeta omega)_min above the threshold.
@@ -70,7 +96,7 @@ def required_damping(options: dict, grading, level: int, omega, coupling):
     return np.where(grading.aircraft_class == CLASS_III, np.minimum(required, cap), required)
 
 
-def check(inputs, rule: Rule, options: dict, grading):
+def check(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack) -> Verdicts:
     v, ok, chars, _ = find_mode(inputs, rule)
     omega, zeta = frequency_and_damping(chars)
     omega_min = per_class(options["min-frequency"], grading)
@@ -93,7 +119,7 @@ def check(inputs, rule: Rule, options: dict, grading):
     return v
 
 
-def message(v, i: int, analysis, options: dict, grading) -> str:
+def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading) -> str:
     one = GradingStack.of([grading])
     omega_min = limits(per_class(options["min-frequency"], one)[0])
     case, level = v.case[i], int(v.level[i])
@@ -102,7 +128,7 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
         return graded_message(level, grading, why, lambda k: f"ωnd ≥ {fmt(omega_min[k - 1])} rad/s", grading.where)
     omega, zeta, coupling = (float(v.extra[k][i]) for k in ("omega", "zeta", "coupling"))
 
-    def band(k):
+    def band(k: int) -> str:
         required = float(required_damping(options, one, k, np.array([omega]), np.array([coupling]))[0])
         return f"ζd ≥ {required:.3g}, ωnd ≥ {fmt(omega_min[k - 1])} rad/s"
 

@@ -10,13 +10,18 @@ Envelope).
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from stabcheck.numbers import optional_float
 from stabcheck.rules.base import FAIL, PASS, Rule, Verdicts, find_mode
 from stabcheck.vocabulary import CATEGORIES, CLASSES, LEVELS, ROLL_SPIRAL, THIRD_OSCILLATORY, WORSE_THAN_3
+
+if TYPE_CHECKING:
+    from stabcheck.rules.inputs import RuleInputs
 
 NOTED = 100  # case: a passing note (no measured value)
 
@@ -44,7 +49,7 @@ class GradingStack:
     required_level: int = 1
 
     @classmethod
-    def of(cls, gradings) -> GradingStack:
+    def of(cls, gradings: Iterable[Grading | None]) -> GradingStack:
         gradings = [g or Grading() for g in gradings]
         return cls(
             np.array([CLASSES.index(g.aircraft_class) if g.aircraft_class in CLASSES else -1 for g in gradings], int),
@@ -57,7 +62,7 @@ class GradingStack:
         return Grading(CLASSES[k] if k >= 0 else None, CATEGORIES[c] if c >= 0 else None, self.required_level)
 
 
-def _levels(row) -> list:
+def _levels(row: Iterable[float | None]) -> list:
     return [np.nan if x is None else float(x) for x in row]
 
 
@@ -81,7 +86,7 @@ def level_text(level: int) -> str:
     return "worse than Level 3" if level == WORSE_THAN_3 else f"Level {level}"
 
 
-def best_level(meets) -> np.ndarray:
+def best_level(meets: Callable[[int], np.ndarray]) -> np.ndarray:
     """(N,) the best Level k in 1, 2, 3 for which ``meets(k)`` (an (N,) bool array) holds, else WORSE_THAN_3."""
     level = np.full(np.shape(meets(LEVELS[-1])), WORSE_THAN_3, np.int8)
     for k in reversed(LEVELS):
@@ -95,7 +100,16 @@ def band_level(level: int) -> int:
 
 
 def graded(
-    v: Verdicts, mask, grading: GradingStack, level, value, limit, margin, case, unit=None, margin_unit=None
+    v: Verdicts,
+    mask: np.ndarray,
+    grading: GradingStack,
+    level: np.ndarray | int,
+    value: np.ndarray | float,
+    limit: np.ndarray | float,
+    margin: np.ndarray | float,
+    case: int,
+    unit: str | None = None,
+    margin_unit: str | None = None,
 ) -> None:
     """Fill graded rows: the Level met, ``passed`` when it is no worse than the required Level."""
     mask = np.asarray(mask, bool)
@@ -113,7 +127,7 @@ def graded(
     )
 
 
-def graded_message(level: int, grading: Grading, measured: str, band, where: str) -> str:
+def graded_message(level: int, grading: Grading, measured: str, band: Callable[[int], str], where: str) -> str:
     """``measured`` text, the Level met with its band, and the required band when short of it.
 
     ``band(k)`` describes the limits of Level k, e.g. "0.30 ≤ ζ ≤ 2.00".
@@ -125,12 +139,12 @@ def graded_message(level: int, grading: Grading, measured: str, band, where: str
     return message
 
 
-def noted(v: Verdicts, mask, level: int | None, case: int = NOTED, passed: int = PASS) -> None:
+def noted(v: Verdicts, mask: np.ndarray, level: int | None, case: int = NOTED, passed: int = PASS) -> None:
     """Rows with no measured value, e.g. a stable spiral or an absent roll-spiral oscillation."""
     v.set(mask, passed=passed, level=0 if level is None else level, case=case)
 
 
-def find_uncoupled_mode(inputs, rule: Rule):
+def find_uncoupled_mode(inputs: RuleInputs, rule: Rule) -> tuple[Verdicts, np.ndarray, dict, np.ndarray]:
     """find_mode for the roll or spiral rule, and the rows (``coupled``) where the two roots have coupled into a
     roll-spiral oscillation, which mil-roll-spiral (section 3.3.1.4) judges instead (a passing note there)."""
     mode = inputs.modes[rule.mode]
@@ -145,7 +159,7 @@ def find_uncoupled_mode(inputs, rule: Rule):
 COUPLED_NOTE = "roll and spiral roots form a coupled oscillation: judged by mil-roll-spiral"
 
 
-def judged_short_period(inputs, chars: dict) -> tuple[dict, np.ndarray, np.ndarray]:
+def judged_short_period(inputs: RuleInputs, chars: dict) -> tuple[dict, np.ndarray, np.ndarray]:
     """What the short-period rules judge: (characteristics, third (N,) bool, divergent real root (N,), NaN if none).
 
     Normally the short period itself. When a third oscillatory mode has taken one
@@ -172,6 +186,6 @@ def fmt(x: float) -> str:
     return f"{x:.2f}"
 
 
-def limits(row) -> list:
+def limits(row: Iterable[float]) -> list:
     """One condition's (3,) table row as [Level 1, 2, 3] floats, None where no limit."""
     return [optional_float(x) for x in row]

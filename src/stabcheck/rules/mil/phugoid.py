@@ -20,7 +20,10 @@ third oscillatory mode, the margin of whichever part (the real root's or the
 pair's) sets the Level.
 """
 
+from __future__ import annotations
+
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -28,16 +31,24 @@ from stabcheck.rules.base import Rule, find_mode, frequency_and_damping
 from stabcheck.rules.mil.levels import best_level, fmt, graded, graded_message
 from stabcheck.vocabulary import PHUGOID, THIRD_OSCILLATORY
 
+if TYPE_CHECKING:
+    from stabcheck.rules.base import AnalysisView, Verdicts
+    from stabcheck.rules.inputs import RuleInputs
+    from stabcheck.rules.mil.levels import Grading, GradingStack
+
+
 LN2 = math.log(2)
 OSCILLATORY, OSCILLATORY_LEVEL_3, APERIODIC, THIRD = 0, 1, 2, 3
 
 
-def _oscillatory(chars, zeta_min, double_min, required: int):
+def _oscillatory(
+    chars: dict, zeta_min: np.ndarray, double_min: float, required: int
+) -> tuple[np.ndarray, np.ndarray, str]:
     """§3.2.1.2 Level of a phugoid (or third oscillatory) pair or of two stable real roots, and its margin."""
     _, zeta = frequency_and_damping(chars)
     double = chars["time_to_double"]
 
-    def meets(k):
+    def meets(k: int) -> np.ndarray:
         if k < 3:
             return ~np.isnan(zeta) & (zeta >= zeta_min[k - 1])
         return np.isnan(double) | (double >= double_min)
@@ -46,14 +57,14 @@ def _oscillatory(chars, zeta_min, double_min, required: int):
     return best_level(meets), margin, "-" if required < 3 else "1/s"
 
 
-def _aperiodic(sigma, double_min: float, required: int):
+def _aperiodic(sigma: np.ndarray, double_min: float, required: int) -> tuple[np.ndarray, np.ndarray]:
     """§3.2.1.1 Level of an aperiodic root: no divergence at Levels 1 and 2, T2 >= double_min at Level 3."""
     with np.errstate(divide="ignore"):
         level = best_level(lambda k: sigma <= 0 if k < 3 else (sigma <= 0) | (math.log(2) / sigma >= double_min))
     return level, (-sigma if required < 3 else LN2 / double_min - sigma)
 
 
-def check(inputs, rule: Rule, options: dict, grading):
+def check(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack) -> Verdicts:
     v, ok, chars, _ = find_mode(inputs, rule)
     zeta_min, double_min = options["min-damping-ratio"], options["min-time-to-double"]
     aperiodic_min = options["aperiodic-min-time-to-double"]
@@ -91,7 +102,7 @@ def check(inputs, rule: Rule, options: dict, grading):
     return v
 
 
-def message(v, i: int, analysis, options: dict, grading) -> str:
+def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading) -> str:
     zeta_min, double_min = options["min-damping-ratio"], options["min-time-to-double"]
     aperiodic_min = options["aperiodic-min-time-to-double"]
     case, level = v.case[i], int(v.level[i])
@@ -112,7 +123,7 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
             "all Classes",
         )
 
-    def band(k):
+    def band(k: int) -> str:
         return f"ζ ≥ {fmt(zeta_min[k - 1])}" if k < 3 else f"T2 ≥ {double_min:g} s"
 
     zeta = float(v.extra["zeta"][i])
@@ -125,7 +136,7 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     return graded_message(level, grading, measured, band, "all Classes")
 
 
-def _band(k: int, zeta_min, aperiodic_min) -> str:
+def _band(k: int, zeta_min: list, aperiodic_min: float) -> str:
     return f"no divergence, third pair ζ ≥ {fmt(zeta_min[k - 1])}" if k < 3 else f"T2 ≥ {aperiodic_min:g} s"
 
 

@@ -18,6 +18,10 @@ roll mode that does not converge: -lambda [1/s] (zero or negative); none when
 the coupled oscillation is judged by mil-roll-spiral.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from stabcheck.rules.base import Rule
@@ -35,10 +39,16 @@ from stabcheck.rules.mil.levels import (
 )
 from stabcheck.vocabulary import ROLL_SUBSIDENCE
 
+if TYPE_CHECKING:
+    from stabcheck.rules.base import AnalysisView, Verdicts
+    from stabcheck.rules.inputs import RuleInputs
+    from stabcheck.rules.mil.levels import Grading
+
+
 JUDGED, NOT_CONVERGENT = 0, 1
 
 
-def check(inputs, rule: Rule, options: dict, grading):
+def check(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack) -> Verdicts:
     v, ok, chars, _ = find_uncoupled_mode(inputs, rule)
     tau_max = per_class(options["max-time-constant"], grading)
     tau = chars["time_constant"]
@@ -53,12 +63,12 @@ def check(inputs, rule: Rule, options: dict, grading):
     return v
 
 
-def message(v, i: int, analysis, options: dict, grading) -> str:
+def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading) -> str:
     if v.case[i] == NOTED:
         return COUPLED_NOTE
     tau_max = limits(per_class(options["max-time-constant"], GradingStack.of([grading]))[0])
 
-    def band(k):
+    def band(k: int) -> str:
         return f"τR ≤ {fmt(tau_max[k - 1])} s"
 
     level = int(v.level[i])

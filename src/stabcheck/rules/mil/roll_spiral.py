@@ -17,17 +17,27 @@ damped frequency: the distance to no oscillation); none where no oscillation
 is present (a note) or the roots could not be told apart.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from stabcheck.rules.base import ABSENT, FAIL, Rule, Verdicts
 from stabcheck.rules.mil.levels import WORSE_THAN_3, best_level, fmt, graded, graded_message, noted
 from stabcheck.vocabulary import CATEGORIES, DUTCH_ROLL, ROLL_SPIRAL, ROLL_SUBSIDENCE, SPIRAL
 
+if TYPE_CHECKING:
+    from stabcheck.rules.base import AnalysisView
+    from stabcheck.rules.inputs import RuleInputs
+    from stabcheck.rules.mil.levels import Grading, GradingStack
+
+
 JUDGED, CANNOT_TELL, NONE_PRESENT, REAL, NOT_PERMITTED = 0, 1, 2, 3, 4
 DOUBTFUL = (ROLL_SUBSIDENCE, SPIRAL, ROLL_SPIRAL, DUTCH_ROLL)
 
 
-def check(inputs, rule: Rule, options: dict, grading):
+def check(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack) -> Verdicts:
     v = Verdicts.empty(rule, inputs.n)
     lateral = inputs.motion["lateral"]
     v.set(~lateral, case=ABSENT)
@@ -72,7 +82,7 @@ def check(inputs, rule: Rule, options: dict, grading):
     return v
 
 
-def message(v, i: int, analysis, options: dict, grading) -> str:
+def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading) -> str:
     case = v.case[i]
     if case == CANNOT_TELL:
         doubtful = [n for n, d in zip(DOUBTFUL, v.extra["doubtful"][i], strict=True) if d]
@@ -91,7 +101,7 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
         )
     minimum = options["min-damping-frequency"]
 
-    def band(k):
+    def band(k: int) -> str:
         return f"ζRS ωnRS > {fmt(minimum[k - 1])} rad/s"
 
     return graded_message(int(v.level[i]), grading, f"ζRS ωnRS {product:.3g} rad/s", band, where)

@@ -18,6 +18,10 @@ limit only where there is no upper one); a divergent short period (no zeta):
 -max Re(lambda) [1/s].
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from stabcheck.rules.base import Rule, find_mode, frequency_and_damping
@@ -34,10 +38,16 @@ from stabcheck.rules.mil.levels import (
 )
 from stabcheck.vocabulary import SHORT_PERIOD
 
+if TYPE_CHECKING:
+    from stabcheck.rules.base import AnalysisView, Verdicts
+    from stabcheck.rules.inputs import RuleInputs
+    from stabcheck.rules.mil.levels import Grading, GradingStack
+
+
 JUDGED, NO_DAMPING, DIVERGENT = 0, 1, 2
 
 
-def check(inputs, rule: Rule, options: dict, grading):
+def check(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack) -> Verdicts:
     v, ok, chars, _ = find_mode(inputs, rule)
     low = per_category(options["min-damping-ratio"], grading)
     high = per_category(options["max-damping-ratio"], grading)
@@ -47,7 +57,7 @@ def check(inputs, rule: Rule, options: dict, grading):
     _, zeta = frequency_and_damping(judged)
     with np.errstate(invalid="ignore"):
 
-        def meets(k):
+        def meets(k: int) -> np.ndarray:
             return ~np.isnan(zeta) & (zeta >= low[:, k - 1]) & (np.isnan(high[:, k - 1]) | (zeta <= high[:, k - 1]))
 
         level = best_level(meets)
@@ -65,7 +75,7 @@ def check(inputs, rule: Rule, options: dict, grading):
     return v
 
 
-def message(v, i: int, analysis, options: dict, grading) -> str:
+def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading) -> str:
     low = limits(per_category(options["min-damping-ratio"], _one(grading))[0])
     high = limits(per_category(options["max-damping-ratio"], _one(grading))[0])
     where = f"Cat. {grading.category}"
@@ -74,7 +84,7 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
         measured = f"short-period real root λ = {float(v.value[i]):.3g} 1/s divergent (third oscillatory mode present)"
         return graded_message(level, grading, measured, lambda k: "no divergence", where)
 
-    def band(k):
+    def band(k: int) -> str:
         return f"ζ ≥ {fmt(low[k - 1])}" if high[k - 1] is None else f"{fmt(low[k - 1])} ≤ ζ ≤ {fmt(high[k - 1])}"
 
     prefix = THIRD_PREFIX if v.extra["third"][i] else ""
@@ -83,7 +93,7 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     return graded_message(level, grading, f"{prefix}ζsp {float(v.extra['zeta'][i]):.3g}", band, where)
 
 
-def _one(grading):
+def _one(grading: Grading) -> GradingStack:
     from stabcheck.rules.mil.levels import GradingStack
 
     return GradingStack.of([grading])

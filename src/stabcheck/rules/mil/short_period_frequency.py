@@ -34,6 +34,10 @@ n/alpha - minimum [g/rad] instead; a divergent short period: -max Re(lambda)
 [1/s]; n/alpha not positive: n/alpha [g/rad]; with neither CLa nor Zw: none.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from stabcheck.physics.stack import N_ALPHA_SOURCES
@@ -53,17 +57,23 @@ from stabcheck.rules.mil.levels import (
 )
 from stabcheck.vocabulary import SHORT_PERIOD
 
+if TYPE_CHECKING:
+    from stabcheck.rules.base import AnalysisView, Verdicts
+    from stabcheck.rules.inputs import RuleInputs
+    from stabcheck.rules.mil.levels import Grading
+
+
 JUDGED, NO_FREQUENCY, DIVERGENT, NO_LIFT_SLOPE, NOT_POSITIVE = 0, 1, 2, 3, 4
 SOURCE_TEXT = {"CLa": "n/α from CLa", "Zw": "n/α = −Zw V/(m g) from the stability-axis Zw (no CLa given)"}
 
 
-def _bounds(options, grading):
+def _bounds(options: dict, grading: GradingStack) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     cap_min, cap_max = per_category(options["min-cap"], grading), per_category(options["max-cap"], grading)
     floor, load_min = per_class(options["min-frequency"], grading), per_class(options["min-n-alpha"], grading)
     return cap_min, cap_max, floor, load_min
 
 
-def check(inputs, rule: Rule, options: dict, grading):
+def check(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack) -> Verdicts:
     v, ok, chars, _ = find_mode(inputs, rule)
     load = inputs.n_alpha
     missing = ok & np.isnan(load)
@@ -79,17 +89,18 @@ def check(inputs, rule: Rule, options: dict, grading):
     omega, _ = frequency_and_damping(judged)
     with np.errstate(invalid="ignore"):
 
-        def lower(k):
+        def lower(k: int) -> np.ndarray:
             return np.maximum(np.sqrt(cap_min[:, k - 1] * load), floor[:, k - 1])
 
-        def upper(k):
+        def upper(k: int) -> np.ndarray:
             return np.sqrt(cap_max[:, k - 1] * load)  # NaN where no limit
 
-        def above_floor(k):  # Figure 3 writes the Level 3 floor "> 0.6": strict there, "≥" at Levels 1 and 2
+        # Figure 3 writes the Level 3 floor "> 0.6": strict there, "≥" at Levels 1 and 2
+        def above_floor(k: int) -> np.ndarray:
             f = floor[:, k - 1]
             return np.where((k == 3) & (f > 0), omega > f, omega >= f)
 
-        def meets(k):
+        def meets(k: int) -> np.ndarray:
             return (
                 ~np.isnan(omega)
                 & (load >= load_min[:, k - 1])
@@ -117,12 +128,12 @@ def check(inputs, rule: Rule, options: dict, grading):
     return v
 
 
-def _source(v, i: int) -> str | None:
+def _source(v: Verdicts, i: int) -> str | None:
     code = int(v.extra["source"][i])
     return None if code < 0 else N_ALPHA_SOURCES[code]
 
 
-def details(v, i: int) -> tuple:
+def details(v: Verdicts, i: int) -> tuple:
     """The n/alpha used [g/rad] and where it came from (the JSON check's ``n_alpha``, ``n_alpha_source``)."""
     source = _source(v, i)
     if v.case[i] == NO_LIFT_SLOPE or source is None:
@@ -132,7 +143,7 @@ def details(v, i: int) -> tuple:
     return (("n_alpha", float(v.extra["load"][i])), ("n_alpha_source", source))
 
 
-def message(v, i: int, analysis, options: dict, grading) -> str:
+def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading) -> str:
     text = _message(v, i, analysis, options, grading)
     source = _source(v, i)
     if v.case[i] in (NO_LIFT_SLOPE, NOT_POSITIVE) or source is None:
@@ -140,7 +151,7 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
     return f"{text}; {SOURCE_TEXT[source]}"
 
 
-def _message(v, i: int, analysis, options: dict, grading) -> str:
+def _message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading) -> str:
     case, level = v.case[i], int(v.level[i])
     load = float(v.extra["load"][i])
     if case == NO_LIFT_SLOPE:
@@ -157,7 +168,7 @@ def _message(v, i: int, analysis, options: dict, grading) -> str:
         return graded_message(level, grading, measured, lambda k: "no divergence", grading.where)
     cap_min, cap_max, floor, load_min = (limits(x[0]) for x in _bounds(options, GradingStack.of([grading])))
 
-    def band(k):
+    def band(k: int) -> str:
         text = (
             f"CAP ≥ {fmt(cap_min[k - 1])}"
             if cap_max[k - 1] is None

@@ -15,7 +15,10 @@ required Level r (positive for a stable spiral); none when the coupled
 oscillation is judged by mil-roll-spiral.
 """
 
+from __future__ import annotations
+
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -34,11 +37,17 @@ from stabcheck.rules.mil.levels import (
 )
 from stabcheck.vocabulary import SPIRAL
 
+if TYPE_CHECKING:
+    from stabcheck.rules.base import AnalysisView, Verdicts
+    from stabcheck.rules.inputs import RuleInputs
+    from stabcheck.rules.mil.levels import Grading
+
+
 LN2 = math.log(2.0)
 JUDGED, STABLE = 0, 1
 
 
-def check(inputs, rule: Rule, options: dict, grading):
+def check(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack) -> Verdicts:
     v, ok, chars, _ = find_uncoupled_mode(inputs, rule)
     double_min = per_category(options["min-time-to-double"], grading)
     double, sigma = chars["time_to_double"], chars["sigma"]
@@ -54,7 +63,7 @@ def check(inputs, rule: Rule, options: dict, grading):
     return v
 
 
-def message(v, i: int, analysis, options: dict, grading) -> str:
+def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading) -> str:
     if v.case[i] == NOTED:
         return COUPLED_NOTE
     if v.case[i] == STABLE:
@@ -62,7 +71,7 @@ def message(v, i: int, analysis, options: dict, grading) -> str:
         return f"spiral {'stable' if sigma < 0 else 'neutral'} (λ = {sigma:.3g} 1/s): Level 1"
     double_min = limits(per_category(options["min-time-to-double"], GradingStack.of([grading]))[0])
 
-    def band(k):
+    def band(k: int) -> str:
         return f"T2 ≥ {double_min[k - 1]:g} s"
 
     return graded_message(int(v.level[i]), grading, f"T2 {float(v.value[i]):.3g} s", band, f"Cat. {grading.category}")

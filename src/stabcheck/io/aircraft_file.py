@@ -7,8 +7,10 @@ file's axes and angles in radians.
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from stabcheck.io import atmosphere, avl_links, conditions, plausibility
 from stabcheck.io.derivative_block import derivative_block
@@ -30,6 +32,9 @@ from stabcheck.vocabulary import (
     TOP_KEYS,
     UNITS,
 )
+
+if TYPE_CHECKING:
+    from stabcheck.io.avl import MassFile, StFile
 
 MAX_FILE_BYTES = 1_000_000
 
@@ -66,7 +71,7 @@ def _decode(data: bytes, name: str) -> str:
         raise InputError(name, [problem]) from None
 
 
-def load_file(path) -> Aircraft:
+def load_file(path: str | os.PathLike[str]) -> Aircraft:
     path = Path(path)
     return load_text(read_text(path), str(path))
 
@@ -98,7 +103,7 @@ def load_text(text: str, filename: str = "<text>") -> Aircraft:
     )
 
 
-def _aircraft(check: Checker, data, base: Path) -> dict | None:
+def _aircraft(check: Checker, data: Any, base: Path) -> dict | None:
     if not isinstance(data, dict):
         check.fail((), f"expected a mapping of aircraft keys (stabcheck: 1, aircraft: ...), found {describe(data)}")
         return None
@@ -140,10 +145,10 @@ def _aircraft(check: Checker, data, base: Path) -> dict | None:
     }
 
 
-def _mass_block(check: Checker, value, path: tuple, required: bool, base: Path) -> dict:
+def _mass_block(check: Checker, value: Any, path: tuple, required: bool, base: Path) -> dict:
     """The block's numbers, and under ``avl`` the avl.MassFile it names (None when that could not be read)."""
     block = check.mapping(value, path, MASS_KEYS) or {}
-    out = {
+    out: dict[str, float | MassFile | None] = {
         k: check.number(v, path + (k,), positive=(k != "E")) for k, v in block.items() if k in MASS_KEYS and k != "avl"
     }
     if "avl" in block:
@@ -157,7 +162,9 @@ def _mass_block(check: Checker, value, path: tuple, required: bool, base: Path) 
     return out
 
 
-def _condition(check: Checker, item, index: int, units: str, ref: dict, base_mass: dict, base: Path):
+def _condition(
+    check: Checker, item: Any, index: int, units: str, ref: dict, base_mass: dict, base: Path
+) -> FlightCondition | None:
     path = ("conditions", index)
     cond = check.mapping(item, path, CONDITION_KEYS, ("V",))
     if cond is None:
@@ -292,7 +299,7 @@ def _air_data(check: Checker, cond: dict, path: tuple, units: str) -> dict:
     return air
 
 
-def _block_of(check: Checker, cond: dict, path: tuple, st, axes: str | None) -> str | None:
+def _block_of(check: Checker, cond: dict, path: tuple, st: StFile | None, axes: str | None) -> str | None:
     """The condition's derivative block (coefficients beside an AVL .st file), or None after its problem."""
     blocks = [b for b in BLOCKS if b in cond]
     if st is not None:
@@ -314,7 +321,9 @@ def _block_of(check: Checker, cond: dict, path: tuple, st, axes: str | None) -> 
     return blocks[0]
 
 
-def _mass_valid(check: Checker, cond: dict, path: tuple, mass: dict, where: dict, ref: dict, lon, lat) -> bool:
+def _mass_valid(
+    check: Checker, cond: dict, path: tuple, mass: dict, where: dict, ref: dict, lon: dict | None, lat: dict | None
+) -> bool:
     """Whether the condition has the mass and reference numbers its motions need, with physical inertias."""
     A, B, C = (mass.get(k) for k in ("A", "B", "C"))
     check_needed(check, lon is not None, path, {"mass.B": B, "reference.c": ref.get("c")}, "longitudinal")

@@ -13,6 +13,7 @@ lapse rates) and equations 23, 33a and 33b (geopotential altitude, pressure).
 from __future__ import annotations
 
 from itertools import pairwise
+from typing import overload
 
 import numpy as np
 
@@ -47,7 +48,11 @@ def _base_pressures() -> tuple[float, ...]:
     return tuple(pressures)
 
 
-def _layer_pressure(p_base: float, t_base: float, lapse: float, dh):
+@overload
+def _layer_pressure(p_base: float, t_base: float, lapse: float, dh: float) -> float: ...
+@overload
+def _layer_pressure(p_base: float, t_base: float, lapse: float, dh: np.ndarray) -> np.ndarray: ...
+def _layer_pressure(p_base: float, t_base: float, lapse: float, dh: np.ndarray | float) -> np.ndarray | float:
     """Pressure dh (a number or an array) above a layer base, 1976 standard eqs. 33a (lapse) and 33b (isothermal)."""
     if lapse == 0.0:
         return p_base * np.exp(-G0 * M0 * dh / (R_STAR * t_base))
@@ -63,7 +68,11 @@ def altitude_range(units: str) -> tuple[int, int]:
     return round(MIN_ALTITUDE_M * scale), round(MAX_ALTITUDE_M * scale)
 
 
-def density_si(altitude_m):
+@overload
+def density_si(altitude_m: float) -> float: ...
+@overload
+def density_si(altitude_m: np.ndarray) -> np.ndarray: ...
+def density_si(altitude_m: np.ndarray | float) -> np.ndarray | float:
     """Air density at a geometric altitude [kg/m^3]: a number, or a numpy array of many altitudes.
 
     Parameters
@@ -90,7 +99,11 @@ def density_si(altitude_m):
     return density if density.ndim else float(density)
 
 
-def density(altitude, units: str):
+@overload
+def density(altitude: float, units: str) -> float: ...
+@overload
+def density(altitude: np.ndarray, units: str) -> np.ndarray: ...
+def density(altitude: np.ndarray | float, units: str) -> np.ndarray | float:
     """Air density at a geometric altitude in the file's units [kg/m^3 or slug/ft^3]; a number or an array.
 
     ``units`` is ``"SI"`` (altitude in m) or ``"imperial"`` (altitude in ft).

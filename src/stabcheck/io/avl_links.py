@@ -9,18 +9,23 @@ file's own keys winning.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any, TypeVar
 
 from stabcheck.io.conditions import layer_mass
 from stabcheck.io.problems import Checker, Problem, describe
 from stabcheck.vocabulary import BLOCK_KEYS, COEFFICIENTS
 
 if TYPE_CHECKING:
-    from stabcheck.io.avl import MassFile
+    from stabcheck.io.avl import MassFile, StFile
+
+_Read = TypeVar("_Read")  # what a reader makes of a file
 
 
-def linked_file(check: Checker, base: Path, value, path: tuple, reader):
+def linked_file(
+    check: Checker, base: Path, value: Any, path: tuple, reader: Callable[[str, str], _Read]
+) -> _Read | None:
     """The AVL file that ``value`` names (relative to the aircraft file's folder), read by ``reader``
     (avl.read_st or avl.read_mass); None after recording its problems, each naming that file and line."""
     name = check.text(value, path)
@@ -47,7 +52,9 @@ def linked_file(check: Checker, base: Path, value, path: tuple, reader):
         return None
 
 
-def layered_mass(check: Checker, layers: list, units: str, st, axes: str | None, path: tuple) -> tuple[dict, dict]:
+def layered_mass(
+    check: Checker, layers: list, units: str, st: StFile | None, axes: str | None, path: tuple
+) -> tuple[dict, dict]:
     """(mass, where): m or W, A, B, C, E from ``layers`` [(mass block, its key path)], the top-level block
     first, each block's AVL .mass file before the numbers it gives (m and W replace each other); ``where``
     the key path each value came from (a .mass file's: its ``avl`` key).
@@ -66,7 +73,9 @@ def layered_mass(check: Checker, layers: list, units: str, st, axes: str | None,
     return layer_mass(numbers)
 
 
-def _mass_file_values(check: Checker, file: MassFile, units: str, st, axes: str | None, path: tuple) -> dict:
+def _mass_file_values(
+    check: Checker, file: MassFile, units: str, st: StFile | None, axes: str | None, path: tuple
+) -> dict:
     totals = file.si() if units == "SI" else file.imperial()
     values = {k: totals[k] for k in ("m", "A", "B", "C", "E")}
     if axes == "stability":
@@ -86,7 +95,7 @@ def _mass_file_values(check: Checker, file: MassFile, units: str, st, axes: str 
     return values
 
 
-def reference_of(st, layers: list, units: str) -> dict:
+def reference_of(st: StFile, layers: list, units: str) -> dict:
     """S, c, b of the .st file in the aircraft file's units: Sref, Cref, Bref are in the .avl file's length
     unit, the .mass file's Lunit when there is a .mass file (the last one named), else taken as they stand."""
     files = [layer["avl"] for layer, _ in layers if layer.get("avl") is not None]
@@ -99,7 +108,7 @@ def reference_of(st, layers: list, units: str) -> dict:
     return {"S": S * scale * scale, "c": c * scale, "b": b * scale}
 
 
-def coefficients_of(check: Checker, cond: dict, path: tuple, st) -> dict | None:
+def coefficients_of(check: Checker, cond: dict, path: tuple, st: StFile) -> dict | None:
     """The .st file's coefficients with the condition's own ``coefficients`` over them, or None after a
     Problem for each required key that neither gives (the key to add to the condition)."""
     given = cond.get(COEFFICIENTS, {})
@@ -120,7 +129,7 @@ def coefficients_of(check: Checker, cond: dict, path: tuple, st) -> dict | None:
     return None if missing else {**st.coefficients, **given}
 
 
-def summary_of(st, layers: list) -> dict:
+def summary_of(st: StFile, layers: list) -> dict:
     """What the report keeps of the AVL files: their names, AVL's trim Alpha [deg] and Mach, neutral point,
     spiral ratio and control derivatives (per degree; not used by the rules)."""
     files = [layer["avl"].filename for layer, _ in layers if layer.get("avl") is not None]
@@ -135,7 +144,7 @@ def summary_of(st, layers: list) -> dict:
     }
 
 
-def file_warnings(st, layers: list, path: tuple) -> tuple:
+def file_warnings(st: StFile | None, layers: list, path: tuple) -> tuple:
     """InputWarning for each assumption the AVL readers made (a .mass file's missing unit line, notes after a
     .st file's output), at the condition's ``avl`` key and each mass block's ``avl`` key."""
     from stabcheck.model import InputWarning

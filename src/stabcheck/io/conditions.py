@@ -21,6 +21,7 @@ swept or uncertain condition, the point's values as ``columns``. ``Written`` hol
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -90,12 +91,19 @@ def derivatives_row(derivatives: dict | None, i: int = 0) -> dict | None:
     return None if derivatives is None else {k: float(v[i]) for k, v in derivatives.items()}
 
 
-def level_cl(m, g, gamma0, rho, V, S):
+def level_cl(
+    m: np.ndarray | float,
+    g: np.ndarray | float,
+    gamma0: np.ndarray | float,
+    rho: np.ndarray | float,
+    V: np.ndarray | float,
+    S: np.ndarray | float,
+) -> np.ndarray | float:
     """The level-flight lift coefficient 2 m g cos(gamma0) / (rho V^2 S) (gamma0 [rad])."""
     return 2 * m * g * np.cos(gamma0) / (rho * V * V * S)
 
 
-def layer_mass(layers) -> tuple[dict, dict]:
+def layer_mass(layers: Iterable[tuple[dict, dict]]) -> tuple[dict, dict]:
     """(mass, where): the mass numbers of ``layers`` [(numbers, {key: key path})], the last layer winning key
     by key, and m and W replacing each other (docs/file-format.md §2: a condition's mass block overrides the file's)."""
     mass: dict = {}
@@ -110,7 +118,7 @@ def layer_mass(layers) -> tuple[dict, dict]:
     return mass, where
 
 
-def mass_of(mass: dict, g):
+def mass_of(mass: dict, g: np.ndarray | float) -> np.ndarray | float:
     """m [kg or slug] of a layered mass: as given, else W / g."""
     return mass["m"] if "m" in mass else mass["W"] / g
 
@@ -127,7 +135,7 @@ def _resolve(w: Written, columns: dict, n: int) -> Resolved:
     problems: dict = {}
     _check_columns(w, columns, problems)
 
-    def value(name: str, written) -> np.ndarray:
+    def value(name: str, written: float | None) -> np.ndarray:
         return (
             np.asarray(columns[name], float) if name in columns else np.full(n, np.nan if written is None else written)
         )

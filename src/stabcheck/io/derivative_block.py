@@ -6,11 +6,13 @@ conversion to dimensional derivatives); a motion is given whole or not at all.
 
 from __future__ import annotations
 
+from typing import Any
+
 from stabcheck.io import forms
 from stabcheck.io.problems import Checker
 
 
-def derivative_block(check: Checker, block: str, value, path: tuple):
+def derivative_block(check: Checker, block: str, value: Any, path: tuple) -> tuple[dict | None, dict | None, dict]:
     """(longitudinal, lateral, options) of the block ``block`` (vocabulary.BLOCKS) as written: each motion's
     numbers or None, and ``primed``; its problems go to ``check``."""
     (lon_req, lon_opt), (lat_req, lat_opt), other = forms.FORMS[block].keys
@@ -35,7 +37,9 @@ def derivative_block(check: Checker, block: str, value, path: tuple):
     return lon, lat, options
 
 
-def _motion(check: Checker, numbers: dict, path: tuple, motion: str, required, optional):
+def _motion(
+    check: Checker, numbers: dict, path: tuple, motion: str, required: tuple[str, ...], optional: tuple[str, ...]
+) -> dict | None:
     """The given keys of one motion, or None; a partial set is a Problem naming what is missing."""
     keys = required + optional
     beta_for = {v: beta for beta, v in forms.SIDESLIP_FORMS.items() if v in keys}

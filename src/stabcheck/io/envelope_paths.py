@@ -9,7 +9,9 @@ its default 0; a sideslip form as the block writes it, ``concise.Nbeta`` or ``co
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import Any, cast
 
 from stabcheck.io import atmosphere
 from stabcheck.io.conditions import GRAVITY, MAX_ANGLE_DEG, POSITIVE, layer_mass, level_cl
@@ -84,7 +86,7 @@ def _short_list(paths: list[str]) -> str:
     return text
 
 
-def check_path(check: Checker, key, where: tuple, condition: dict, context: Context) -> str | None:
+def check_path(check: Checker, key: Any, where: tuple, condition: dict, context: Context) -> str | None:
     """``key`` as a valid path for this condition, or None with a Problem at ``where``."""
     if not isinstance(key, str):
         check.fail(where, f"expected a path such as V or coefficients.Cnb, found {describe(key)}")
@@ -122,7 +124,7 @@ def _why_not(key: str, block: str, condition: dict) -> str:
     return f"the condition gives no derivatives of the motion {block}.{key} belongs to, so it cannot be varied"
 
 
-def check_value(check: Checker, value, where: tuple, path: str, context: Context) -> float | None:
+def check_value(check: Checker, value: Any, where: tuple, path: str, context: Context) -> float | None:
     """A number a path may take: positive where the quantity must be, altitude within the ISA table."""
     if path == "altitude":
         lo, hi = atmosphere.altitude_range(context.units)
@@ -132,7 +134,7 @@ def check_value(check: Checker, value, where: tuple, path: str, context: Context
     return check.number(value, where, positive=path in POSITIVE)
 
 
-def nominal_values(condition: dict, paths, context: Context | None = None) -> dict[str, float | None]:
+def nominal_values(condition: dict, paths: Iterable[str], context: Context | None = None) -> dict[str, float | None]:
     """The value each path has in the condition as written, or None where it has none.
 
     Defaults: ``g`` standard gravity in the file's units, ``gamma0`` and ``alpha0`` 0,
@@ -172,18 +174,18 @@ def nominal_values(condition: dict, paths, context: Context | None = None) -> di
     return out
 
 
-def _mapping(value) -> dict:
+def _mapping(value: Any) -> dict:
     """``value`` if it is a mapping (a block or ``mass`` as written), else an empty one."""
     return value if isinstance(value, dict) else {}
 
 
-def _float(value) -> float | None:
+def _float(value: Any) -> float | None:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         return None
     return float(value)
 
 
-def _level_cl(condition: dict, m, g, context: Context) -> float | None:
+def _level_cl(condition: dict, m: float | None, g: float | None, context: Context) -> float | None:
     V = _float(condition.get("V"))
     S = _float(context.reference.get("S")) if isinstance(context.reference, dict) else None
     rho = _float(condition.get("rho"))
@@ -196,4 +198,4 @@ def _level_cl(condition: dict, m, g, context: Context) -> float | None:
     gamma0 = math.radians(_float(condition.get("gamma0", 0.0)) or 0.0)
     if None in (V, S, rho, m, g) or not (V and S and rho):
         return None
-    return float(level_cl(m, g, gamma0, rho, V, S))
+    return float(level_cl(cast(float, m), cast(float, g), gamma0, rho, V, S))  # neither is None here

@@ -7,6 +7,7 @@ converts a condition written out by hand (io.conditions.resolve).
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 from stabcheck.io.conditions import Written
@@ -48,7 +49,7 @@ def parse_envelope_keys(
     return envelope, held_derivatives_warning(cond, names)
 
 
-def held_derivatives_warning(condition: dict, names) -> str | None:
+def held_derivatives_warning(condition: dict, names: Iterable[str]) -> str | None:
     """The once-per-condition warning when V or rho varies and the derivatives are not coefficients."""
     block = next((b for b in ("derivatives", "concise") if b in condition), None)
     varied = [n for n in names if n in _AIR_DATA]

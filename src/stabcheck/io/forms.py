@@ -7,9 +7,9 @@ the same axes and units as its input.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 from stabcheck.vocabulary import (
     BLOCK_KEYS,
@@ -27,7 +27,7 @@ if TYPE_CHECKING:
     Value = float | NDArray  # one condition's number, or the (n,) numbers of n points
 
 
-def _filled(values: dict, keys) -> dict:
+def _filled(values: dict, keys: Iterable[str]) -> dict:
     """Every key of ``keys``, 0.0 where absent; a number as a float, an array (many points) as it is."""
     return {k: v if hasattr(v, "shape") else float(v) for k, v in ((k, values.get(k, 0.0)) for k in keys)}
 
@@ -41,7 +41,7 @@ def dimensional_lateral(values: dict) -> dict:
     return _filled(values, LATERAL_KEYS)
 
 
-def concise_longitudinal(values: dict, m, B) -> dict:
+def concise_longitudinal(values: dict, m: Value, B: Value) -> dict:
     """Concise longitudinal derivatives (X, Z per unit mass, M per unit Iyy) to dimensional.
 
     X_ = m X_concise, Z_ = m Z_concise, M_ = B M_concise; NASA CR-2144 (Heffley &
@@ -51,7 +51,7 @@ def concise_longitudinal(values: dict, m, B) -> dict:
     return {k: (B if k.startswith("M") else m) * v for k, v in d.items()}
 
 
-def concise_lateral(values: dict, m, A, C, E, V, primed: bool) -> dict:
+def concise_lateral(values: dict, m: Value, A: Value, C: Value, E: Value, V: Value, primed: bool) -> dict:
     """Concise lateral derivatives (Y per unit mass, L per Ixx, N per Izz) to dimensional; numbers or numpy
     arrays of one length (io.conditions: many points at once).
 
@@ -79,7 +79,7 @@ def concise_lateral(values: dict, m, A, C, E, V, primed: bool) -> dict:
 LONGITUDINAL_OPTIONAL = ("CLq", "CLadot", "Cmadot", "CLu", "CDu", "Cmu", "CTu")  # absent: 0
 
 
-def coefficients_longitudinal(co: dict, rho, V, S, c, CL) -> dict:
+def coefficients_longitudinal(co: dict, rho: Value, V: Value, S: Value, c: Value, CL: Value) -> dict:
     """Non-dimensional longitudinal coefficients (stability axes) to dimensional derivatives.
 
     Numbers or numpy arrays of one length (io.conditions: many points at once). A key the result does not
@@ -109,7 +109,7 @@ def coefficients_longitudinal(co: dict, rho, V, S, c, CL) -> dict:
     return d
 
 
-def coefficients_lateral(co: dict, rho, V, S, b) -> dict:
+def coefficients_lateral(co: dict, rho: Value, V: Value, S: Value, b: Value) -> dict:
     """Non-dimensional lateral coefficients (stability axes, p^ = pb/2V, r^ = rb/2V) to dimensional; numbers
     or numpy arrays, as coefficients_longitudinal.
 
@@ -161,15 +161,16 @@ def _from_derivatives(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[di
 
 def _from_concise(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[dict | None, dict | None]:
     return (
-        None if lon is None else concise_longitudinal(lon, x.m, x.B),
-        None if lat is None else concise_lateral(lat, x.m, x.A, x.C, x.E, x.V, x.primed),
+        # The loader requires B with a longitudinal block, A and C with a lateral one, c and b likewise.
+        None if lon is None else concise_longitudinal(lon, x.m, cast("Value", x.B)),
+        None if lat is None else concise_lateral(lat, x.m, cast("Value", x.A), cast("Value", x.C), x.E, x.V, x.primed),
     )
 
 
 def _from_coefficients(lon: dict | None, lat: dict | None, x: Inputs) -> tuple[dict | None, dict | None]:
     return (
-        None if lon is None else coefficients_longitudinal(lon, x.rho, x.V, x.S, x.c, x.CL),
-        None if lat is None else coefficients_lateral(lat, x.rho, x.V, x.S, x.b),
+        None if lon is None else coefficients_longitudinal(lon, x.rho, x.V, x.S, cast(float, x.c), x.CL),
+        None if lat is None else coefficients_lateral(lat, x.rho, x.V, x.S, cast(float, x.b)),
     )
 
 

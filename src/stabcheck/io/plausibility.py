@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import cast
 
 from stabcheck.io.conditions import level_cl
 from stabcheck.model import InputWarning
@@ -71,7 +72,7 @@ def condition_warnings(path: tuple, units: str, values: dict, block: str, given:
     return tuple(found)
 
 
-def _per_degree(co: dict, path: tuple, warn) -> None:
+def _per_degree(co: dict, path: tuple, warn: Callable[[tuple, str], None]) -> None:
     CLa, Cma, Cmq, Clb, Cnb = (co.get(k) for k in ("CLa", "Cma", "Cmq", "Clb", "Cnb"))
     if CLa is not None and abs(CLa) < MIN_CLA:
         warn(
@@ -93,7 +94,7 @@ def _per_degree(co: dict, path: tuple, warn) -> None:
         )
 
 
-def _lift(v: dict, where: dict, warn) -> None:
+def _lift(v: dict, where: dict, warn: Callable[[tuple, str], None]) -> None:
     if v["CL"] is None or v["gamma0"] != 0:
         return
     level = float(level_cl(v["m"], v["g"], 0.0, v["rho"], v["V"], v["S"]))
@@ -106,7 +107,7 @@ def _lift(v: dict, where: dict, warn) -> None:
         )
 
 
-def _atmosphere(v: dict, units: str, where: dict, length: float, warn) -> None:
+def _atmosphere(v: dict, units: str, where: dict, length: float, warn: Callable[[tuple, str], None]) -> None:
     if v["altitude"] is None and v["rho"] > MAX_RHO[units]:
         other = "slug/ft³ (units: imperial)" if units == "SI" else "kg/m³ (units: SI)"
         unit = "kg/m³" if units == "SI" else "slug/ft³"
@@ -128,7 +129,9 @@ def _atmosphere(v: dict, units: str, where: dict, length: float, warn) -> None:
         )
 
 
-def _ranges(v: dict, units: str, where: dict, length: float, mass_unit: float, warn) -> None:
+def _ranges(
+    v: dict, units: str, where: dict, length: float, mass_unit: float, warn: Callable[[tuple, str], None]
+) -> None:
     speed_unit, m_unit = ("ft/s", "slug") if units == "imperial" else ("m/s", "kg")
     V = v["V"] * length
     if not SPEED_RANGE_M_S[0] <= V <= SPEED_RANGE_M_S[1]:
@@ -141,7 +144,7 @@ def _ranges(v: dict, units: str, where: dict, length: float, mass_unit: float, w
     if not MASS_RANGE_KG[0] <= m <= MASS_RANGE_KG[1]:
         shown = "W" if "W" in where else "m"
         warn(
-            where.get("W", where.get("m")),
+            cast(tuple, where.get("W", where.get("m"))),  # _mass_valid has required m or W
             f"{shown} gives m = {v['m']:.4g} {m_unit}, outside any aircraft's "
             f"mass ({MASS_RANGE_KG[0]:g} to {MASS_RANGE_KG[1]:g} kg): check the "
             "value, the units and whether W (weight) was meant",

@@ -7,7 +7,9 @@ first, so a user fixes a file in one pass.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from stabcheck.io.yaml12 import Document
 from stabcheck.text_safety import printable
@@ -46,7 +48,7 @@ def format_path(path: tuple) -> str:
     return text
 
 
-def describe(value) -> str:
+def describe(value: Any) -> str:
     """How a found value is shown in a message."""
     if value is None:
         return "nothing (null)"
@@ -76,7 +78,7 @@ class Checker:
         """Whether a Problem was already recorded at any of ``paths`` (to avoid follow-on messages)."""
         return any(p.path in paths for p in self.problems)
 
-    def mapping(self, value, path: tuple, allowed, required=()) -> dict | None:
+    def mapping(self, value: Any, path: tuple, allowed: Sequence[str], required: Iterable[str] = ()) -> dict | None:
         """A mapping whose keys are all in ``allowed``; reports unknown and missing keys."""
         if not isinstance(value, dict):
             self.fail(path, f"expected a mapping, found {describe(value)}")
@@ -89,7 +91,9 @@ class Checker:
             self.fail(path, f"missing required key{'s' if len(missing) > 1 else ''} {', '.join(missing)}")
         return value
 
-    def number(self, value, path: tuple, positive: bool = False, lo=None, hi=None) -> float | None:
+    def number(
+        self, value: Any, path: tuple, positive: bool = False, lo: float | None = None, hi: float | None = None
+    ) -> float | None:
         """A finite number (int or float, not a boolean); optionally > 0 or within [lo, hi]."""
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             hint = f" ({UNITS_HINT})" if isinstance(value, str) and _looks_like_quantity(value) else ""
@@ -106,7 +110,7 @@ class Checker:
             return None
         return number
 
-    def text(self, value, path: tuple, choices=None) -> str | None:
+    def text(self, value: Any, path: tuple, choices: Sequence[str] | None = None) -> str | None:
         if not isinstance(value, str) or not value.strip():
             expected = "one of " + ", ".join(choices) if choices else "text"
             self.fail(path, f"expected {expected}, found {describe(value)}")
@@ -116,14 +120,16 @@ class Checker:
             return None
         return value
 
-    def boolean(self, value, path: tuple) -> bool | None:
+    def boolean(self, value: Any, path: tuple) -> bool | None:
         if not isinstance(value, bool):
             self.fail(path, f"expected true or false, found {describe(value)}")
             return None
         return value
 
 
-def number_problem(value: float, positive: bool = False, lo=None, hi=None) -> str | None:
+def number_problem(
+    value: float, positive: bool = False, lo: float | None = None, hi: float | None = None
+) -> str | None:
     """What is wrong with a number (int or float) that must be finite, and > 0 or within [lo, hi]; None if nothing."""
     number = float(value)
     if not math.isfinite(number):
@@ -136,7 +142,7 @@ def number_problem(value: float, positive: bool = False, lo=None, hi=None) -> st
     return None
 
 
-def suggest(word: str, choices) -> str:
+def suggest(word: str, choices: Iterable[str]) -> str:
     """' (did you mean X?)' for the closest choice, or ''."""
     word = str(word)
     lowered = {c.lower(): c for c in choices}

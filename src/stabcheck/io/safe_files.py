@@ -20,12 +20,15 @@ import os
 import signal
 import stat
 import threading
+from collections.abc import Callable, Iterable
+from types import FrameType
+from typing import NoReturn
 
 
 class UnsafeFileError(OSError):
     """A path that is not a regular file, or a file larger than the limit. ``reason`` is a short phrase."""
 
-    def __init__(self, path, reason: str):
+    def __init__(self, path: str | os.PathLike[str], reason: str) -> None:
         super().__init__(reason)
         self.path = os.fspath(path)
         self.reason = reason
@@ -46,7 +49,7 @@ def _kind(mode: int) -> str:
     return "not a regular file"
 
 
-def _open_regular(path) -> int:
+def _open_regular(path: str | os.PathLike[str]) -> int:
     """A blocking descriptor of ``path``, opened without blocking and checked with fstat to be a regular file."""
     flags = os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0) | getattr(os, "O_NOCTTY", 0)
     fd = os.open(path, flags)
@@ -62,7 +65,7 @@ def _open_regular(path) -> int:
     return fd
 
 
-def read_regular_file(path, limit_bytes: int) -> bytes:
+def read_regular_file(path: str | os.PathLike[str], limit_bytes: int) -> bytes:
     """The bytes of ``path`` when it is a regular file of at most ``limit_bytes`` bytes.
 
     Raises UnsafeFileError (an OSError) for a directory, FIFO, device or socket, or
@@ -85,7 +88,7 @@ def read_regular_file(path, limit_bytes: int) -> bytes:
     return b"".join(chunks)
 
 
-def read_head(path, limit_bytes: int) -> bytes:
+def read_head(path: str | os.PathLike[str], limit_bytes: int) -> bytes:
     """At most the first ``limit_bytes`` bytes of a regular file (to decide what it is); the same refusals."""
     fd = _open_regular(path)
     try:
@@ -94,7 +97,7 @@ def read_head(path, limit_bytes: int) -> bytes:
         os.close(fd)
 
 
-def _refuse_target(target: str, inputs) -> None:
+def _refuse_target(target: str, inputs: Iterable[str | os.PathLike[str]]) -> None:
     """UnsafeFileError when ``target`` is a symbolic link, exists and is not a regular file, or is an input."""
     try:
         info = os.lstat(target)  # lstat: never opens (a FIFO would block), never follows a link
@@ -117,11 +120,11 @@ class _Terminated(BaseException):
     """SIGTERM arrived during a write: the temporary file is removed, then the process ends (143)."""
 
 
-def _on_sigterm(_signum, _frame):
+def _on_sigterm(_signum: int, _frame: FrameType | None) -> NoReturn:
     raise _Terminated
 
 
-def _write_signals():
+def _write_signals() -> dict:
     """Handlers for the time of a write: SIGTERM raises (so the temporary file is removed), SIGXFSZ is ignored
     (so a file-size limit fails the write with EFBIG instead of killing the process). Restored afterwards.
     Only the main thread can set handlers; elsewhere the write runs with the handlers it has."""
@@ -133,7 +136,11 @@ def _write_signals():
     return {number: signal.signal(number, handler) for number, handler in wanted.items()}
 
 
-def write_atomic(path, data, inputs=()) -> None:
+def write_atomic(
+    path: str | os.PathLike[str],
+    data: bytes | str | Callable[[Callable[[str], int]], object],
+    inputs: Iterable[str | os.PathLike[str]] = (),
+) -> None:
     """Write ``data`` to ``path`` through a temporary file in the same folder and ``os.replace``.
 
     ``data``: bytes, a str (written as UTF-8 with ``\\n`` line ends), or a function that writes text by

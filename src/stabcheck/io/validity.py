@@ -32,7 +32,7 @@ COEFFICIENT_OF = {
 }
 
 
-def singular_inertia(A, C, E):
+def singular_inertia(A: np.ndarray | float, C: np.ndarray | float, E: np.ndarray | float) -> np.ndarray | np.bool_:
     """Whether A C - E^2 <= 1e-9 A C (numbers or arrays): inertias not physical, or singular within rounding."""
     return np.logical_not(A * C - E * E > SINGULAR_INERTIA * A * C)
 

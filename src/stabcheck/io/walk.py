@@ -34,11 +34,12 @@ from __future__ import annotations
 import fnmatch
 import os
 import stat
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 
 import yaml
-from yaml.nodes import MappingNode, ScalarNode
+from yaml.nodes import MappingNode, Node, ScalarNode
 
 from stabcheck.io import yaml12
 from stabcheck.io.safe_files import UnsafeFileError, read_regular_file
@@ -119,7 +120,7 @@ def _documents(text: str) -> list | None:
         loader.dispose()
 
 
-def _keys_if_plain_mapping(node) -> list[str] | None:
+def _keys_if_plain_mapping(node: Node | None) -> list[str] | None:
     """The top-level keys of a document that is a plain mapping of plain string keys; None otherwise."""
     if not isinstance(node, MappingNode) or node.tag != _MAP_TAG:
         return None
@@ -251,7 +252,7 @@ def _sort_key(entry: WalkEntry) -> tuple:
     return Path(entry.path).parts
 
 
-def expand_paths(paths, exclude: tuple[str, ...] = ()) -> WalkResult:
+def expand_paths(paths: Iterable[str | os.PathLike[str]], exclude: tuple[str, ...] = ()) -> WalkResult:
     """Files as given and each directory's aircraft files (recursively, sorted); see the module's rules.
 
     A named directory in which no aircraft file is found (and nothing failed) is an error of its own.

@@ -16,7 +16,7 @@ from typing import Any
 
 import yaml
 from yaml.composer import Composer
-from yaml.nodes import MappingNode, ScalarNode, SequenceNode
+from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 from yaml.parser import Parser
 from yaml.reader import Reader
 from yaml.resolver import BaseResolver
@@ -67,7 +67,7 @@ _CoreResolver.add_implicit_resolver(_FLOAT, _FORMS[_FLOAT], list("-+.0123456789"
 
 
 class _PureLoader(Reader, Scanner, Parser, Composer, _CoreResolver):
-    def __init__(self, stream):
+    def __init__(self, stream: str | bytes) -> None:
         Reader.__init__(self, stream)
         Scanner.__init__(self)
         Parser.__init__(self)
@@ -80,7 +80,7 @@ try:  # libyaml's parser, where PyYAML was built with it: about three times fast
     from yaml._yaml import CParser
 
     class _CLoader(CParser, _CoreResolver):
-        def __init__(self, stream):
+        def __init__(self, stream: str | bytes) -> None:
             CParser.__init__(self, stream)
             _CoreResolver.__init__(self)
 
@@ -140,7 +140,7 @@ def _check_tagged(node: ScalarNode) -> None:
     )
 
 
-def _scalar(node: ScalarNode):
+def _scalar(node: ScalarNode) -> Any:
     value = node.value
     _check_tagged(node)
     if node.tag == _NULL:
@@ -167,10 +167,10 @@ def _scalar(node: ScalarNode):
 class _Converter:
     """Node graph to plain values; load() has bounded its size and depth first."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.marks: dict = {}
 
-    def convert(self, node, path: tuple):
+    def convert(self, node: Node, path: tuple) -> Any:
         if isinstance(node, ScalarNode):
             return _scalar(node)
         if isinstance(node, SequenceNode):
@@ -232,12 +232,12 @@ class _Converter:
             del self.marks[known]
 
 
-def _is_merge_key(node) -> bool:
+def _is_merge_key(node: Node) -> bool:
     """A plain (unquoted) ``<<`` key: YAML's merge key."""
     return isinstance(node, ScalarNode) and node.value == "<<" and not node.style  # libyaml: "", pure: None
 
 
-def _expanded_size(node, memo: dict, depth: int = 0) -> int:
+def _expanded_size(node: Node, memo: dict, depth: int = 0) -> int:
     """How many values ``node`` stands for with every alias expanded, counted on the shared
     node graph (each node once), so an alias bomb is measured without being expanded."""
     key = id(node)

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from stabcheck.io.avl.text import AvlError, parse_number
@@ -75,7 +76,7 @@ class MassFile:
         return {"m": self.mass, "cg": self.cg, "A": self.Ixx, "B": self.Iyy, "C": self.Izz, "E": self.Ixz}
 
 
-def _floats(text: str, offset: int, number: int, fail) -> list[float] | None:
+def _floats(text: str, offset: int, number: int, fail: Callable[..., None]) -> list[float] | None:
     values = []
     for match in re.finditer(r"\S+", text):
         value = parse_number(match.group())
@@ -167,7 +168,7 @@ DEFAULT_UNITS = (
 )
 
 
-def _parameter(line: str, number: int, offset: int, units: dict, constants: dict, fail) -> None:
+def _parameter(line: str, number: int, offset: int, units: dict, constants: dict, fail: Callable[..., None]) -> None:
     """A ``key = value [unit]`` line into ``units`` (Lunit, Munit, Tunit: (value, unit in SI)) or ``constants``."""
     key, _, rest = line.partition("=")
     key, words = key.strip(), rest.split("!")[0].split("#")[0].split()

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 from stabcheck.io.envelope_paths import (
     POSITIVE,
@@ -98,7 +99,7 @@ class Envelope:
     uncertainty: UncertaintySpec | None
 
 
-def _whole(check: Checker, value, where: tuple, lo: int, hi: int, what: str) -> int | None:
+def _whole(check: Checker, value: Any, where: tuple, lo: int, hi: int, what: str) -> int | None:
     if isinstance(value, bool) or not isinstance(value, int):
         check.fail(where, f"expected {what}, a whole number from {lo} to {hi:g}, found {describe(value)}")
         return None
@@ -108,7 +109,9 @@ def _whole(check: Checker, value, where: tuple, lo: int, hi: int, what: str) -> 
     return value
 
 
-def parse_sweep(check: Checker, node, path: tuple, condition: dict, context: Context | None = None) -> SweepSpec | None:
+def parse_sweep(
+    check: Checker, node: Any, path: tuple, condition: dict, context: Context | None = None
+) -> SweepSpec | None:
     """The grid of a ``sweep:`` mapping at ``path``; None (with Problems recorded) when invalid."""
     context = context or Context()
     if not isinstance(node, dict) or not node:
@@ -157,7 +160,9 @@ class _Range:
     steps: int
 
 
-def _axis_spec(check: Checker, value, where: tuple, name: str, context: Context) -> tuple[float, ...] | _Range | None:
+def _axis_spec(
+    check: Checker, value: Any, where: tuple, name: str, context: Context
+) -> tuple[float, ...] | _Range | None:
     """A tuple of values (a list) or a _Range (a range); None when invalid."""
     if isinstance(value, list):
         if not value:
@@ -190,7 +195,7 @@ def _axis_spec(check: Checker, value, where: tuple, name: str, context: Context)
 
 
 def parse_uncertainty(
-    check: Checker, node, path: tuple, condition: dict, context: Context | None = None
+    check: Checker, node: Any, path: tuple, condition: dict, context: Context | None = None
 ) -> UncertaintySpec | None:
     """The parameters of an ``uncertainty:`` mapping at ``path``; None (Problems recorded) when invalid."""
     context = context or Context()
@@ -233,7 +238,7 @@ def parse_uncertainty(
 
 
 def _parameter(
-    check: Checker, value, where: tuple, name: str, nominal: float | None, context: Context
+    check: Checker, value: Any, where: tuple, name: str, nominal: float | None, context: Context
 ) -> Parameter | None:
     spec = check.mapping(value, where, PARAMETER_KEYS)
     if spec is None:

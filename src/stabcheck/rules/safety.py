@@ -8,6 +8,8 @@ verdicts of N conditions (rules.base.Verdicts) are changed row by row as arrays.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from stabcheck.rules.base import FAIL, PASS
@@ -25,6 +27,10 @@ from stabcheck.vocabulary import (
     THIRD_OSCILLATORY,
     WORSE_THAN_3,
 )
+
+if TYPE_CHECKING:
+    from stabcheck.rules.base import Verdicts
+    from stabcheck.rules.inputs import RuleInputs
 
 # Safety (docs/physics.md §1.6): the modes whose failing checks cover a root of a mode, and the rules that judge its
 # stability.
@@ -56,7 +62,7 @@ def _root_text(z: complex) -> str:
     return f"{z.real:.4g}" if z.imag == 0 else f"{z.real:.4g}{z.imag:+.4g}j"
 
 
-def _fail(v, rows: np.ndarray, value: np.ndarray, why) -> None:
+def _fail(v: Verdicts, rows: np.ndarray, value: np.ndarray, why: RootWhy | DirectionalWhy) -> None:
     """Fail rows of one rule's verdicts with the divergent root's Re(lambda) as value; the message gains ``why``."""
     if not rows.any():
         return
@@ -95,7 +101,7 @@ class DirectionalWhy:
         )
 
 
-def enforce_safety(inputs, verdicts: list) -> list:
+def enforce_safety(inputs: RuleInputs, verdicts: list) -> list:
     """The safety property of docs/physics.md §1.6 on the verdicts of N conditions (changed in place, and returned).
 
     Each root with Re(lambda) > 0 must be covered by a failing check of a mode that

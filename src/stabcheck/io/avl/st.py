@@ -12,6 +12,7 @@ M. Drela and H. Youngren, AVL 3.30 User Primer (avl_doc.txt), section "Output" (
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from stabcheck.io.avl.text import AvlError, parse_number
@@ -141,7 +142,9 @@ def read_st(text: str, filename: str) -> StFile:
     return _st_file(filename, header, derivatives, slot_names, spiral_ratio, lines, warnings)
 
 
-def _completeness(section, header: dict, derivatives: dict, invalid: set, extra: dict, fail) -> float | None:
+def _completeness(
+    section: str | None, header: dict, derivatives: dict, invalid: set, extra: dict, fail: Callable[..., None]
+) -> float | None:
     """Problems for a missing section or value and a bad spiral line; the spiral ratio (None if not given)."""
     if section in (None, "body"):
         fail(
@@ -196,7 +199,9 @@ def _slot_names(line: str) -> dict:
     return names
 
 
-def _pairs(raw: str, number: int, target: dict, primed: bool, lines: dict, invalid: set, fail) -> None:
+def _pairs(
+    raw: str, number: int, target: dict, primed: bool, lines: dict, invalid: set, fail: Callable[..., None]
+) -> None:
     """Every ``name = value`` of one line into ``target`` (``primed``: ``Cl'b`` read as ``Clb``)."""
     for match in _PAIR.finditer(raw):
         name = match.group("name")
@@ -222,7 +227,15 @@ def _pairs(raw: str, number: int, target: dict, primed: bool, lines: dict, inval
             lines[name] = number
 
 
-def _st_file(filename, header, derivatives, slot_names, spiral_ratio, lines, warnings) -> StFile:
+def _st_file(
+    filename: str,
+    header: dict,
+    derivatives: dict,
+    slot_names: dict,
+    spiral_ratio: float | None,
+    lines: dict,
+    warnings: tuple,
+) -> StFile:
     """The StFile of a file read without problems."""
     coefficients = {key: derivatives[name] for name, key in COEFFICIENT_NAMES.items() if name in derivatives}
     coefficients["CD"] = header["CDtot"]
@@ -250,7 +263,7 @@ def _st_file(filename, header, derivatives, slot_names, spiral_ratio, lines, war
     )
 
 
-def missing_coefficients(st: StFile, given: set[str], required=None) -> list[str]:
+def missing_coefficients(st: StFile, given: set[str], required: tuple[str, ...] | None = None) -> list[str]:
     """The required ``coefficients`` keys that neither the .st file nor the condition (``given``) supplies.
 
     AVL writes no speed derivatives (CLu, CDu, Cmu: optional, 0 by default) and,

@@ -271,7 +271,7 @@ def test_the_worst_case_covers_every_sample_even_beyond_three_sigma(run_cli, tmp
     box reaches the sampled extremes, sampled_margin is the least margin of every sample (computed here from
     the 4x4 roots of each sample), failed is true and the exit code 1; the table's worst-case row of the spiral
     shows its time to double."""
-    from stabcheck.envelope.spec import Parameter, UncertaintySpec
+    from stabcheck.io.envelope_spec import Parameter, UncertaintySpec
 
     from stabcheck.envelope.sampling import draw
 

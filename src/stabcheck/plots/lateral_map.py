@@ -68,7 +68,7 @@ def lateral_grid(evaluate, characteristic, x_values, y_values) -> LateralGrid:
 
 
 def characteristic_polynomial(stack) -> np.ndarray:
-    """(n, 5): a4..a0 of p(λ) = det(λM − K) / det M of each row's lateral motion (SPEC section 1.1).
+    """(n, 5): a4..a0 of p(λ) = det(λM − K) / det M of each row's lateral motion (docs/physics.md §1.1).
 
     M, K from physics.equations.lateral_matrices; the coefficients of the characteristic polynomial of
     M⁻¹K by the Faddeev–LeVerrier recursion (Horn & Johnson, Matrix Analysis, 2nd ed., problem 2.4.P4:

@@ -8,6 +8,8 @@ verdicts of N conditions (rules.base.Verdicts) are changed row by row as arrays.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from stabcheck.rules.base import FAIL, PASS, Rule, Verdicts
@@ -25,6 +27,13 @@ from stabcheck.vocabulary import (
     THIRD_OSCILLATORY,
     WORSE_THAN_3,
 )
+
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+
+    from stabcheck.rules.base import AnalysisView
+    from stabcheck.rules.inputs import RuleInputs
+    from stabcheck.rules.mil.levels import Grading, GradingStack
 
 # Safety (docs/physics.md §1.6): the modes whose failing checks cover a root of a mode, and the rules that judge its
 # stability.
@@ -61,7 +70,7 @@ def _pair_text(z: complex) -> str:
     return f"{z.real:.4g}" if z.imag == 0 else f"{z.real:.4g}±{abs(z.imag):.4g}j"
 
 
-def _fail(v, rows: np.ndarray, value: np.ndarray, why) -> None:
+def _fail(v: Verdicts, rows: np.ndarray, value: np.ndarray, why: DirectionalWhy) -> None:
     """Fail rows of one rule's verdicts with the divergent root's Re(lambda) as value; the message gains ``why``."""
     if not rows.any():
         return
@@ -74,7 +83,7 @@ def _fail(v, rows: np.ndarray, value: np.ndarray, why) -> None:
     v.suffixes.append((rows, why))
 
 
-def uncovered_roots(inputs, verdicts) -> dict:
+def uncovered_roots(inputs: RuleInputs, verdicts: Sequence[Verdicts]) -> dict:
     """Per motion, (N, roots) bool: the root has Re(lambda) > 0 and no failing check of a mode that holds it
     (COVERING; an unidentified root: any failing check of its motion) and no passing time-to-double rule that
     judged it (TIME_TO_DOUBLE_RULES) covers it."""
@@ -119,7 +128,9 @@ def uncovered_roots(inputs, verdicts) -> dict:
     return out
 
 
-def evaluate_stack(inputs, rule: Rule, options: dict, grading, verdicts=()) -> Verdicts:
+def evaluate_stack(
+    inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack, verdicts: Sequence[Verdicts] = ()
+) -> Verdicts:
     """The safety check on N conditions, given every other rule's ``verdicts``: it fails where a root with
     Re(lambda) > 0 is left uncovered (uncovered_roots), with the largest such Re(lambda) as value and its
     negative as margin (docs/rules.md §6); it passes on every other analysed row."""
@@ -139,7 +150,7 @@ def evaluate_stack(inputs, rule: Rule, options: dict, grading, verdicts=()) -> V
     return v
 
 
-def _message(v: Verdicts, i: int, analysis, options: dict, grading) -> str:
+def _message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading: Grading) -> str:
     """Every uncovered divergent root of row ``i``: its value, motion, mode and the rules that judge it."""
     if v.passed[i] != FAIL:
         return "every root with Re λ > 0 is judged by a rule of the configuration"
@@ -190,7 +201,7 @@ class DirectionalWhy:
         )
 
 
-def enforce_safety(inputs, verdicts: list) -> list:
+def enforce_safety(inputs: RuleInputs, verdicts: list) -> list:
     """The safety property of docs/physics.md §1.6 on the verdicts of N conditions: ``verdicts`` (the
     directional part changed in place) and the safety check (RULE) appended.
 

@@ -50,7 +50,8 @@ WRITERS = [
 
 
 def command(kind: str, target) -> list[str]:
-    return [*kind.split(), str(NAVION), "-o", str(target)]
+    steps = ["--steps", "20"] if kind.startswith("map") else []  # a coarse map: these tests are about the writing
+    return [*kind.split(), str(NAVION), *steps, "-o", str(target)]
 
 
 @pytest.mark.parametrize(("kind", "name"), WRITERS)
@@ -269,7 +270,12 @@ SHIPPED = sorted((ROOT / "aircraft").rglob("*.yaml"))
     __import__("importlib").util.find_spec("control") is None,
     reason="python-control is not installed (pip install control; stabcheck does not depend on it)",
 )
-@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
+@pytest.mark.parametrize(
+    "path",
+    # x15-mach2 ("Mach 2.0") in the default run; every other shipped file in the slow tier
+    [pytest.param(p, marks=() if p.name == "x15-mach2.yaml" else pytest.mark.slow) for p in SHIPPED],
+    ids=lambda p: p.name,
+)
 def test_exported_script_runs_under_python_control_with_the_checks_roots(tmp_path, run_cli, path):
     """Each shipped file's export run as a script by the real python-control (four have a "." in a condition
     name, which control 0.10 refuses in a system name): its poles are numpy's eigenvalues of the exported A

@@ -55,6 +55,7 @@ def made(tmp_path_factory):
     return folder
 
 
+@pytest.mark.slow
 def test_the_script_writes_the_pictures_the_readme_shows(made):
     written = {p.name for p in made.iterdir()}
     committed = {p.name for p in DOCS.glob("*.png")}
@@ -62,6 +63,7 @@ def test_the_script_writes_the_pictures_the_readme_shows(made):
     assert len(written) == 4  # pole map, lateral map, CAP chart, response
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", nonempty(sorted(p.name for p in DOCS.glob("*.png")), "committed pictures"))
 def test_each_picture_is_a_small_valid_png_like_the_committed_one(made, name):
     import matplotlib

@@ -189,6 +189,7 @@ def check_worst_case(run_cli, path) -> None:
     assert all(not w["failed"] for rule, w in point["worst"].items() if rule != "spiral-time-to-double")
 
 
+@pytest.mark.slow
 def test_the_worst_case_fails_only_through_the_search(run_cli, tmp_path):
     """The example file with 200 samples instead of 10 000 (the corner holds about 1 sample in 100 000)."""
     check_worst_case(run_cli, uncertain_navion(tmp_path, 200))
@@ -271,9 +272,8 @@ def test_the_worst_case_covers_every_sample_even_beyond_three_sigma(run_cli, tmp
     box reaches the sampled extremes, sampled_margin is the least margin of every sample (computed here from
     the 4x4 roots of each sample), failed is true and the exit code 1; the table's worst-case row of the spiral
     shows its time to double."""
-    from stabcheck.io.envelope_spec import Parameter, UncertaintySpec
-
     from stabcheck.envelope.sampling import draw
+    from stabcheck.io.envelope_spec import Parameter, UncertaintySpec
 
     threshold = clb_at_twenty_seconds()
     sigma = (threshold + 0.074) / 3.3

@@ -139,7 +139,7 @@ def spiral_root(clb: float) -> float:
 def test_probability_of_a_rule_with_a_known_answer(samples, tolerance):
     """Clb uniform on [-0.03, 0]: the spiral doubles in under 20 s (lambda > ln2/20) above a Clb found here by
     bisection on the exact roots; P(pass) is the fraction of the range below it. 10 000 samples (1 000 in the
-    default run) through the existing per-condition engine; the true fraction must lie in the Wilson interval
+    default run), each a condition of one stack checked by the engine; the true fraction must lie in the Wilson interval
     and within 0.02 (0.05 for 1 000 samples: the standard error is at most 0.016, so 3 sigma)."""
     limit = math.log(2) / 20
     lo, hi = -0.03, 0.0
@@ -153,11 +153,19 @@ def test_probability_of_a_rule_with_a_known_answer(samples, tolerance):
     samples, _ = draw(spec, {})
     nominal = load_text(NAVION_LATERAL).conditions[0]
     coefficients = {"CYb": -0.564, "Cnb": 0.0701, "Clp": -0.410, "Cnp": -0.0575, "Clr": 0.107, "Cnr": -0.125}
-    passes = 0
-    for clb in samples["coefficients.Clb"]:
-        lateral = forms.coefficients_lateral({**coefficients, "Clb": float(clb)}, nominal.rho, nominal.V, 184.0, 33.4)
-        checks = check_conditions([dataclasses.replace(nominal, lateral=lateral)])[0].checks
-        passes += next(c for c in checks if c.rule == "spiral-time-to-double").passed is True
+    conditions = [
+        dataclasses.replace(
+            nominal,
+            lateral=forms.coefficients_lateral(
+                {**coefficients, "Clb": float(clb)}, nominal.rho, nominal.V, 184.0, 33.4
+            ),
+        )
+        for clb in samples["coefficients.Clb"]
+    ]
+    passes = sum(
+        next(c for c in result.checks if c.rule == "spiral-time-to-double").passed is True
+        for result in check_conditions(conditions)
+    )
     p, low, high = wilson_interval(passes, spec.samples)
     assert low <= true_fraction <= high
     assert abs(p - true_fraction) < tolerance

@@ -123,6 +123,7 @@ def test_labels_change_only_where_the_root_pattern_changes(key, values, motion):
         previous = current
 
 
+@pytest.mark.slow
 def test_sweeps_pass_through_every_named_pattern():
     seen = set()
     for key, values, _motion in SWEEPS:

@@ -67,7 +67,7 @@ def drawn(monkeypatch):
 # --- stabcheck plot ---------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("suffix", [".png", ".svg", ".pdf"])
+@pytest.mark.parametrize("suffix", [".png", pytest.param(".svg", marks=pytest.mark.slow), ".pdf"])
 @pytest.mark.parametrize("kind", list(KIND_ARGS))
 def test_plot_writes_each_suffix(run_cli, tmp_path, kind, suffix):
     out = tmp_path / f"picture{suffix}"

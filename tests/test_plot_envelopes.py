@@ -113,6 +113,7 @@ def test_color_by_another_swept_axis(run_cli, tmp_path, drawn):
     assert result.exit_code == 2 and "no condition drawn is swept" in result.stderr
 
 
+@pytest.mark.slow
 def test_uncertainty_cloud_has_the_stated_number_of_roots(run_cli, tmp_path, drawn):
     """A copy of aircraft/navion-uncertain.yaml with 3000 samples (the run stays short): the cloud re-draws the
     first 2000, and one of them written out by hand has its roots in the cloud."""

@@ -139,11 +139,12 @@ CAPS = np.geomspace(0.0123, 61.0, 23)
     "category, aircraft_class, n_alpha, chart_n_alpha",
     [
         ("A", "I", 30.0, None),
-        ("B", "I", 30.0, None),
-        ("C", "I", 30.0, None),
-        ("C", "I", 2.0, 2.0),
+        *(
+            pytest.param(*case, marks=pytest.mark.slow)
+            for case in (("B", "I", 30.0, None), ("C", "I", 30.0, None), ("C", "I", 2.0, 2.0))
+        ),
         ("C", "II-L", 1.5, 1.5),
-        ("A", "IV", 2.0, 2.0),
+        pytest.param("A", "IV", 2.0, 2.0, marks=pytest.mark.slow),
     ],
 )
 def test_cap_regions_give_the_rules_level(category, aircraft_class, n_alpha, chart_n_alpha):
@@ -176,7 +177,12 @@ def rule_level_dutch_roll(omega, zeta, ratio, category, aircraft_class):
 
 @pytest.mark.parametrize(
     "category, aircraft_class, ratio",
-    [("A", "I", 0.1), ("B", "III", 0.1), ("C", "II-L", 0.1), ("A", "IV", 4.0), ("C", "III", 6.0)],
+    [
+        ("A", "I", 0.1),
+        *(pytest.param(*case, marks=pytest.mark.slow) for case in (("B", "III", 0.1), ("C", "II-L", 0.1))),
+        pytest.param("A", "IV", 4.0, marks=pytest.mark.slow),
+        ("C", "III", 6.0),
+    ],
 )
 def test_dutch_roll_lines_give_the_rules_level(category, aircraft_class, ratio):
     ax = Figure().subplots()

@@ -124,7 +124,12 @@ def test_generated_python_compiles_and_passes_the_exact_matrices(path, monkeypat
         assert namespace["systems"][(name, motion)] is not None
 
 
-@pytest.mark.parametrize("path", AIRCRAFT, ids=lambda p: p.stem)
+@pytest.mark.parametrize(
+    "path",
+    # the 747 ("M0.8") in the default run; every other shipped file in the slow tier
+    [pytest.param(p, marks=() if p.stem == "boeing-747-cruise" else pytest.mark.slow) for p in AIRCRAFT],
+    ids=lambda p: p.stem,
+)
 def test_generated_python_with_python_control_gives_the_roots(path):
     """Every shipped file, four of which name a condition with a "." (python-control 0.10 refuses one in a
     system's name): the source runs, the keys are the names as written, each system is named

@@ -98,7 +98,8 @@ def test_a_relative_uncertainty_whose_range_overflows_is_an_error_at_load(run_cl
 
 
 def test_a_large_sigma_that_fits_is_checked(run_cli, tmp_path):
-    path, _ = uncertain_with(tmp_path, "coefficients.Cnb: {sigma: 5.9e307}")  # 3 sigma = 1.77e308 < max float
+    # the searched box, nominal +- 3 sigma, is 1.74e308 wide: below the largest float (1.797e308), so searchable
+    path, _ = uncertain_with(tmp_path, "coefficients.Cnb: {sigma: 2.9e307}")
     result = run_cli(path)
     assert result.exit_code in (0, 1), result.stderr  # judged (the design fails), not refused
 

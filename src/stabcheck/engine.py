@@ -190,8 +190,6 @@ def check_walk(
     All files are loaded first, so the run's size (grid points x samples, docs/envelopes.md §5) and its memory
     (envelope.options.memory_needed) are checked before any work: over the limit or beyond the memory available,
     every file with a sweep or uncertainty is an error."""
-    from stabcheck.envelope import options as sizes
-
     loaded: list = []
     for entry in walk.entries:
         name = STDIN_NAME if entry.path == STDIN else entry.path
@@ -205,12 +203,18 @@ def check_walk(
         except Exception as exc:
             loaded.append((entry.path, _crash(exc)))
     aircraft = [a for _, a in loaded if isinstance(a, Aircraft)]
-    too_many = sizes.over_limit(sizes.run_size(aircraft)) or sizes.over_memory(
-        sizes.memory_needed(aircraft), sizes.memory_available()
-    )
     progress = getattr(envelope_options, "progress", None)
-    if progress is not None and not too_many:
-        progress.start(sizes.run_size(aircraft))
+    swept = any(c.envelope is not None for a in aircraft for c in a.conditions)
+    too_many = None
+    if swept or progress is not None:  # a plain run imports no envelope code
+        from stabcheck.envelope import options as sizes
+
+        if swept:
+            too_many = sizes.over_limit(sizes.run_size(aircraft)) or sizes.over_memory(
+                sizes.memory_needed(aircraft), sizes.memory_available()
+            )
+        if progress is not None and not too_many:
+            progress.start(sizes.run_size(aircraft))
     results = []
     try:
         for path, item in loaded:

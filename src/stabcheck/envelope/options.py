@@ -11,8 +11,6 @@ import os
 from dataclasses import dataclass
 from typing import Protocol
 
-from stabcheck.io.envelope_spec import MAX_CONDITIONS
-
 DEFAULT_MIN_PROBABILITY = 0.95
 # Memory a grid point holds from its evaluation until the report is written: the peak traced by tracemalloc over
 # engine.check_file and the JSON report of aircraft/navion-envelope.yaml with its V axis at 350 steps (2100 grid
@@ -64,6 +62,8 @@ def run_size(aircraft_list) -> int:
 
 
 def over_limit(total: int) -> str | None:
+    from stabcheck.io.envelope_spec import MAX_CONDITIONS  # the grammar owns the limit; imported for a sweep only
+
     if total <= MAX_CONDITIONS:
         return None
     return (

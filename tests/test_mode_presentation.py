@@ -14,6 +14,7 @@ import pytest
 from click.testing import CliRunner
 
 from stabcheck.cli import command
+from stabcheck.report.html import _worst_rows as html_worst_rows
 from stabcheck.report.numbers import doubling_text, margin_text, shown
 from tests.conftest import ROOT
 
@@ -161,3 +162,31 @@ def test_the_undamped_dutch_roll_approximation_reads_the_same_in_both(tmp_path, 
     out = tmp_path / "report.html"
     _invoke("--format", "html", "-o", str(out), CESSNA)
     assert "has no damping term; ζ is not estimated" in out.read_text("utf-8")
+
+
+def test_an_uncertainty_searchs_period_margin_is_in_seconds_too(tmp_path, monkeypatch):
+    """The worst case of a period rule over the uncertainty box: its margin in seconds beside the frequency, the
+    period there being the one of the same condition written out as a file and loaded."""
+    monkeypatch.chdir(ROOT)
+    text = (ROOT / "aircraft/navion-uncertain.yaml").read_text().replace("samples: 10000", "samples: 200")
+    path = tmp_path / "uncertain.yaml"
+    path.write_text(text)
+    document = json.loads(_invoke("--worst-case", "--format", "json", str(path)).stdout)
+    worst = document["files"][0]["conditions"][0]["points"][0]["worst"]["dutch-roll-period"]
+    assert worst["unit"] == "s" and worst["margin_unit"] == "rad/s" and worst["limit"] == 1.25
+    fixed = text.split("    uncertainty:")[0]
+    for key, value in worst["values"].items():  # the worst case's values written into the file
+        name = key.split(".")[1]
+        fixed, count = re.subn(rf"(\b{name}: )[-\d.e]+", rf"\g<1>{value!r}", fixed)
+        assert count == 1, name
+    (tmp_path / "worst.yaml").write_text(fixed)
+    loaded = json.loads(_invoke("--format", "json", str(tmp_path / "worst.yaml")).stdout)
+    (_, im), _ = loaded["files"][0]["conditions"][0]["modes"]["dutch_roll"]["exact"]["eigenvalues"]
+    assert worst["value"] == pytest.approx(2 * math.pi / abs(im), rel=1e-9)
+    seconds = shown(worst["value"] - worst["limit"], ".3g")
+    table = _invoke("--worst-case", str(path)).stdout
+    (line,) = [line for line in table.splitlines() if line.startswith("dutch-roll-period ")]
+    assert f"margin {seconds} s ({shown(worst['margin'], '.3g')} rad/s) by search" in line
+    rows, _ = html_worst_rows(document["files"][0]["conditions"][0])  # the HTML page's worst-case rows
+    (row,) = [row for row in rows if row[1] == "dutch-roll-period"]
+    assert row[2] == f"{seconds} s ({shown(worst['margin'], '.3g')} rad/s)"

@@ -54,7 +54,9 @@ class Worst:
     ``margin`` in ``margin_unit`` (None when the worst case is a failure without a margin, such as a mode
     that could not be identified); ``values`` the uncertain parameters there; ``failed``: sampling or the
     search found a failure; ``found_by`` "sampling" or "search"; ``sampled_margin`` the least margin over
-    every Monte Carlo sample; ``message`` the rule's message at ``values`` (the spiral's time to double).
+    every Monte Carlo sample; ``message`` the rule's message at ``values`` (the spiral's time to double);
+    ``value`` and ``limit`` the rule's measured quantity and its limit there, in ``unit`` (the period in s of a
+    period rule whose margin is a frequency), so the margin can be shown in the rule's own quantity.
     """
 
     margin: float | None
@@ -65,6 +67,9 @@ class Worst:
     sampled_margin: float | None = None
     evaluations: int = 0
     message: str | None = None
+    value: float | None = None
+    limit: float | None = None
+    unit: str | None = None
 
     @property
     def missed_by_sampling(self) -> bool:

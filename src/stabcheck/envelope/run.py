@@ -324,8 +324,12 @@ def _with_messages(worst: dict, condition, names, row, config, grading) -> dict:
     out = {}
     for n, (rule, w) in enumerate(worst.items()):
         got = messages.get(n)
+        check = None
         if isinstance(got, batch.ConditionResult):
             check = next((c for c in got.checks if c.rule == rule), None)
             got = None if check is None else check.message
-        out[rule] = dataclasses.replace(w, message=got)
+        if check is None:
+            out[rule] = dataclasses.replace(w, message=got)
+        else:
+            out[rule] = dataclasses.replace(w, message=got, value=check.value, limit=check.limit, unit=check.unit)
     return out

@@ -236,7 +236,7 @@ def _worst_rows(condition: dict) -> tuple[list[tuple], bool]:
                 (
                     passed,
                     rule,
-                    _margin(margin, worst.get("margin_unit")),
+                    _margin(margin, worst.get("margin_unit"), worst),
                     _where(worst.get("values")),
                     worst.get("found_by"),
                     point,

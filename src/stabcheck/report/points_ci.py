@@ -10,7 +10,7 @@ failed. github.py annotates each failing (point, rule); junit.py writes one test
 from __future__ import annotations
 
 from stabcheck.envelope.results import ALL_RULES
-from stabcheck.report.numbers import shown
+from stabcheck.report.numbers import margin_text, shown
 
 
 def values_text(values: dict) -> str:
@@ -36,9 +36,12 @@ def rule_outcomes(point) -> dict:
                 passed = False
         worst = point.worst.get(check.rule)
         if worst is not None:
-            margin = "none (fails without a margin)" if worst.margin is None else shown(worst.margin, ".3g")
-            unit = "" if worst.margin_unit in (None, "-") else f" {worst.margin_unit}"
-            parts.append(f"worst case margin {margin}{unit} at {values_text(worst.values)}, found by {worst.found_by}")
+            margin = (
+                "none (fails without a margin)"
+                if worst.margin is None
+                else margin_text(worst.margin, worst.margin_unit, worst.value, worst.limit, worst.unit)
+            )
+            parts.append(f"worst case margin {margin} at {values_text(worst.values)}, found by {worst.found_by}")
             if worst.failed:
                 passed = False
         out[check.rule] = (passed, "; ".join(parts))

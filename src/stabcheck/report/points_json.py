@@ -3,8 +3,9 @@
 Each point: ``{"name", "values", "passed", "level", "problem", "modes": {mode: {eigenvalues, natural_frequency,
 damping_ratio, period, time_to_half, time_to_double, time_constant, identification}}, "checks": [{rule, passed,
 value, margin}], "probability": {rule: {p, low, high, n}, "all": {...}}, "redrawn", "worst": {rule: {margin,
-margin_unit, values, failed, found_by, sampled_margin}}}``. The full record of docs/output.md §4.2 is the nominal
-condition's only.
+margin_unit, values, failed, found_by, sampled_margin, missed_by_sampling, value, limit, unit}}}``: ``value`` and
+``limit`` the rule's quantity there, in ``unit`` (a period rule's period in s; its margin is a frequency). The
+full record of docs/output.md §4.2 is the nominal condition's only.
 """
 
 from __future__ import annotations
@@ -32,6 +33,9 @@ def worst_dict(worst) -> dict:
         "found_by": worst.found_by,
         "sampled_margin": number(worst.sampled_margin),
         "missed_by_sampling": worst.missed_by_sampling,
+        "value": number(worst.value),
+        "limit": number(worst.limit),
+        "unit": worst.unit,
     }
 
 

@@ -152,7 +152,8 @@ def probability_table(envelope, rows=None) -> Table:
         worst = point.worst.get(rule)
         text = ""
         if worst is not None:
-            text = f"{margin_text(worst.margin, worst.margin_unit)} by {worst.found_by}"
+            margin = margin_text(worst.margin, worst.margin_unit, worst.value, worst.limit, worst.unit)
+            text = f"{margin} by {worst.found_by}"
             if worst.message:  # what the rule measures there, e.g. the spiral's time to double
                 text += f" ({worst.message})"
             if worst.failed:

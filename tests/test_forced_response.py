@@ -214,3 +214,61 @@ def test_input_is_for_the_response_only(run_cli, tmp_path):
     ran = run_cli("plot", "--input", "elevator:step:1", NAVION, "-o", tmp_path / "p.png")
     assert ran.exit_code == 2
     assert "--input is for --kind response" in ran.stderr
+
+
+def test_an_actuators_lag_and_delay_equal_solve_ivp(run_cli, tmp_path):
+    """The response through a first-order lag tau and a pure delay d equals the lateral equations integrated with
+    the deflection's own equation delta' = (delta_c(t - d) - delta) / tau (SPEC §10: the responses use it)."""
+    tau, d = 0.15, 0.1
+    text = NAVION.read_text().replace(
+        "aileron: {Cld: -0.134, max: 15}", f"aileron: {{Cld: -0.134, max: 15, actuator: {{lag: {tau}, delay: {d}}}}}"
+    )
+    assert "lag: 0.15" in text
+    path = tmp_path / "actuated.yaml"
+    path.write_text(text)
+    ran = run_cli(
+        "plot", "--kind", "response", "--input", "aileron:doublet:1:2", "--time", "6", "--format", "csv", path
+    )
+    assert ran.exit_code == 0, ran.stderr
+    data = np.array(list(csv.reader(io.StringIO(ran.stdout)))[1:], float)[::37]
+    s = _system("lateral")
+    b = s["B"][:, s["inputs"].index("aileron")]
+    a = math.radians(2.0)
+
+    def command(t):
+        t -= d
+        return 0.0 if t < 0 else (a if t < 1 else (-a if t < 2 else 0.0))
+
+    def f(t, z):
+        return np.concatenate([s["A"] @ z[:4] + b * z[4], [(command(t) - z[4]) / tau]])
+
+    solved = solve_ivp(f, (0.0, 6.0), np.zeros(5), method="DOP853", rtol=1e-11, atol=1e-13, t_eval=data[:, 0],
+                       max_step=0.01)  # fmt: skip
+    expected = solved.y[:4].T.copy()
+    expected[:, 1:] = np.degrees(expected[:, 1:])
+    assert data[:, 1:] == pytest.approx(expected, rel=1e-6, abs=1e-8)
+    plain = run_cli("plot", "--kind", "response", "--input", "aileron:doublet:1:2", "--time", "6", "--format", "csv",
+                    NAVION)  # fmt: skip
+    assert np.array(list(csv.reader(io.StringIO(plain.stdout)))[1:], float)[1, 2] != data[1, 2]  # the lag acts
+
+
+@pytest.mark.parametrize(
+    "spec", ["elevator:step:-30", "elevator:step:16", "elevator:doublet:1:20", "aileron:step:15.5"]
+)
+def test_an_input_past_the_surfaces_travel_is_refused(run_cli, tmp_path, spec):
+    """elevator max [-25, 15], aileron max 15: a command past either limit (a doublet reaches both signs) is an
+    error that names the limit (exit 2), never a picture of a deflection the surface cannot make."""
+    ran = run_cli("plot", "--kind", "response", "--input", spec, NAVION, "-o", tmp_path / "r.png")
+    assert ran.exit_code == 2, ran.stdout
+    assert "past its max" in ran.stderr and "Traceback" not in ran.stderr
+    assert not (tmp_path / "r.png").exists()
+
+
+def test_inputs_within_the_travel_and_summed_on_one_surface(run_cli, tmp_path):
+    ok = run_cli("plot", "--kind", "response", "--input", "elevator:step:15", "--format", "csv", NAVION)
+    assert ok.exit_code == 0, ok.stderr
+    summed = run_cli(
+        "plot", "--kind", "response", "--input", "elevator:step:10", "--input", "elevator:pulse:1:10",
+        "--format", "csv", NAVION,
+    )  # fmt: skip
+    assert summed.exit_code == 2 and "to 20 deg, past its max [-25, 15]" in summed.stderr

@@ -4,12 +4,17 @@ An input is a surface's deflection in degrees of one shape: ``step`` (from t = 0
 0 <= t < T) or ``doublet:T`` (+a for 0 <= t < T, -a for T <= t < 2 T, 0 after). Several inputs add up.
 Between two breakpoints the input is constant, so the zero-order hold is the exact solution: over a
 step h, [x; u](t + h) = expm([[A, B], [0, 0]] h) [x; u](t) (Van Loan), from x(0) = 0 (trim).
+
+A surface's actuator (docs/file-format.md §10) is part of the linear system: its pure delay d shifts the
+surface's commanded input by d (``input_function``'s ``delays``, with the breakpoints moved the same), and its
+first-order lag tau adds the deflection delta as a state, delta' = (delta_c - delta) / tau (``actuated``). A rate
+limit is not linear and is not modelled.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -65,17 +70,47 @@ def parse_input(spec: str) -> ControlInput:
     return ControlInput(parts[0], parts[1], numbers[-1], duration)
 
 
-def input_function(inputs: Sequence[ControlInput], names: Sequence[str]) -> Callable[[float], np.ndarray]:
-    """u(t) [rad], one entry per name of ``names`` (B's columns): the sum of the inputs on each surface."""
+def input_function(
+    inputs: Sequence[ControlInput], names: Sequence[str], delays: Mapping[str, float] | None = None
+) -> Callable[[float], np.ndarray]:
+    """u(t) [rad], one entry per name of ``names`` (B's columns): the sum of the inputs on each surface, each
+    surface's commanded input ``delays[surface]`` [s] late (none when not given)."""
+    delays = delays or {}
 
     def u(t: float) -> np.ndarray:
         out = np.zeros(len(names))
         for i in inputs:
             if i.surface in names:
-                out[list(names).index(i.surface)] += i.value(t)
+                out[list(names).index(i.surface)] += i.value(t - delays.get(i.surface, 0.0))
         return out
 
     return u
+
+
+def breakpoints(inputs: Sequence[ControlInput], delays: Mapping[str, float] | None = None) -> list[float]:
+    """Every time [s] where a surface's commanded input changes, its delay included."""
+    delays = delays or {}
+    return sorted({b + delays.get(i.surface, 0.0) for i in inputs for b in i.breakpoints()})
+
+
+def actuated(A: np.ndarray, B: np.ndarray, lags: Sequence[float | None]) -> tuple[np.ndarray, np.ndarray]:
+    """(A', B') of x' = A x + B delta with the deflection of each input whose first-order lag tau (``lags``, one per
+    column of B; None or 0 for none) is given made a state: delta' = (delta_c - delta) / tau, the inputs of B'
+    being the commands delta_c. The states are x, then the lagged deflections in column order."""
+    A = np.asarray(A, float)
+    B = np.asarray(B, float).reshape(A.shape[0], -1)
+    lagged = [j for j, lag in enumerate(lags) if lag]
+    n, k, m = A.shape[0], B.shape[1], len(lagged)
+    A2 = np.zeros((n + m, n + m))
+    B2 = np.zeros((n + m, k))
+    A2[:n, :n] = A
+    B2[:n] = B
+    for row, j in enumerate(lagged, start=n):
+        tau = float(lags[j] or 0.0)
+        A2[:n, row] = B[:, j]  # the surface acts through its deflection ...
+        B2[:n, j] = 0.0  # ... not through its command
+        A2[row, row], B2[row, j] = -1.0 / tau, 1.0 / tau
+    return A2, B2
 
 
 def forced_response(

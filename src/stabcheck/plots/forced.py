@@ -59,15 +59,19 @@ def forced_series(
     systems = {m: s for m, s in statespace.systems(condition, units).items() if chosen & set(s["inputs"])}
     if not systems:
         raise PlotError(f"{where}: {', '.join(sorted(chosen))} acts on no motion the file gives")
+    surfaces = {c.name: c for c in condition.controls}
+    _within_travel(where, inputs, surfaces)
+    delays = {name: c.delay or 0.0 for name, c in surfaces.items()}
     spans = {m: span or responses.time_span(np.linalg.eigvals(s["A"]), cap=cap) for m, s in systems.items()}
     if common:
         spans = dict.fromkeys(spans, max(spans.values()))
-    breaks = sorted({b for i in inputs for b in i.breakpoints()})
+    breaks = forced_response.breakpoints(inputs, delays)
     motions = []
     for motion, s in systems.items():
         t = np.linspace(0.0, spans[motion], max(samples(x["A"], spans[motion]) for x in systems.values()))
-        u = forced_response.input_function(inputs, s["inputs"])
-        x = forced_response.forced_response(s["A"], s["B"], t, u, breaks)
+        u = forced_response.input_function(inputs, s["inputs"], delays)
+        A, B = forced_response.actuated(s["A"], s["B"], [surfaces[name].lag for name in s["inputs"]])
+        x = forced_response.forced_response(A, B, t, u, breaks)[:, : len(s["states"])]
         motions.append(
             {
                 "motion": motion,
@@ -81,6 +85,25 @@ def forced_series(
             }
         )
     return {"t": motions[0]["t"], "inputs": inputs, "motions": motions, "V": condition.V}
+
+
+def _within_travel(where: str, inputs, surfaces: dict) -> None:
+    """PlotError when the inputs command a surface past its ``max`` (the sum of its inputs at any time): the
+    linear model says nothing of a deflection the surface cannot make."""
+    for name, control in surfaces.items():
+        mine = [i for i in inputs if i.surface == name]
+        if not mine or control.max is None:
+            continue
+        times = sorted({b for i in mine for b in i.breakpoints()})
+        commanded = [math.degrees(sum(i.value(t) for i in mine)) for t in times]
+        low, high = min(commanded), max(commanded)
+        limit_low, limit_high = control.max
+        if low < limit_low - 1e-9 or high > limit_high + 1e-9:
+            worst = low if low < limit_low - 1e-9 else high
+            raise PlotError(
+                f"{where}: --input commands {name} to {worst:g} deg, past its max [{limit_low:g}, {limit_high:g}] "
+                "deg; the linear model says nothing of a deflection the surface cannot make"
+            )
 
 
 def input_text(inputs) -> str:

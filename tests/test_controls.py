@@ -9,9 +9,11 @@ Nd = Q S b Cnd; concise times m, A, B, C, primed L = A L' - E N', N = C N' - E L
 from __future__ import annotations
 
 import copy
+import json
 import math
 
 import pytest
+import yaml
 
 from stabcheck.io.aircraft_file import InputError, load_file, load_mapping, load_text
 from stabcheck.io.yaml12 import load
@@ -345,3 +347,29 @@ def test_a_swept_condition_s_points_have_their_own_surfaces():
     QS = 0.5 * 0.002378 * 150.0**2 * 184.0
     assert surfaces(point)["elevator"] == pytest.approx({"Xd": 0.0, "Zd": -QS * 0.355, "Md": QS * 5.7 * -0.923})
     assert point.controls[0].max == (-25.0, 15.0)
+
+
+def test_the_reports_list_the_surfaces_applied(run_cli, tmp_path):
+    """A surface is never applied unseen: the table names each one with its motions and limits, the JSON gives
+    its dimensional derivatives (against SPEC section 10's formulas, computed here) and limits; a file without
+    controls shows neither."""
+    data = data_of(NAVION)
+    data["conditions"][0]["controls"]["aileron"].update(rate=60, actuator={"lag": 0.05, "delay": 0.02})
+    path = tmp_path / "navion.yaml"
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    table = run_cli(path).stdout
+    (line,) = [line for line in table.splitlines() if line.startswith("controls:")]
+    assert line == (
+        "controls: elevator (longitudinal, max -25/+15 deg), aileron (lateral, max ±15 deg, rate 60 deg/s, lag 0.05 s,"
+        " delay 0.02 s), rudder (lateral, max ±25 deg)"
+    )
+    document = json.loads(run_cli("--format", "json", path).stdout)
+    controls = document["files"][0]["conditions"][0]["controls"]
+    Q, S, c, b = 0.5 * 0.002378 * 176.0**2, 184.0, 5.7, 33.4
+    assert controls["elevator"]["longitudinal"]["Md"] == pytest.approx(Q * S * c * -0.923, rel=RTOL)
+    assert controls["elevator"]["lateral"] is None and controls["elevator"]["max"] == [-25.0, 15.0]
+    assert controls["rudder"]["lateral"]["Nd"] == pytest.approx(Q * S * b * -0.072, rel=RTOL)
+    assert (controls["aileron"]["rate"], controls["aileron"]["lag"], controls["aileron"]["delay"]) == (60, 0.05, 0.02)
+    plain = DATA / "reference" / "etkin-747-cruise.yaml"
+    assert "controls:" not in run_cli(plain).stdout
+    assert "controls" not in json.loads(run_cli("--format", "json", plain).stdout)["files"][0]["conditions"][0]

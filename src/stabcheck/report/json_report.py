@@ -163,7 +163,25 @@ def _nominal_dict(result, analysis, c, unidentified) -> dict:
         "warnings": [str(w) for w in analysis.warnings],
         "warnings_at": [warning_dict(w) for w in analysis.warnings],
         **({"avl": c.avl} if getattr(c, "avl", None) else {}),
+        **({"controls": controls_dict(c.controls)} if getattr(c, "controls", ()) else {}),
         **({"transfer_functions": transfer_functions_dict(c)} if getattr(c, "controls", ()) else {}),
+    }
+
+
+def controls_dict(controls) -> dict:
+    """{surface: {"longitudinal": {Xd, Zd, Md} | None, "lateral": {Yd, Ld, Nd} | None, "max": [negative, positive]
+    [deg] | None, "rate" [deg/s], "lag", "delay" [s]}}: the surfaces applied, dimensional per radian in the file's
+    units and axes (docs/output.md §4.2)."""
+    return {
+        s.name: {
+            "longitudinal": None if s.longitudinal is None else {k: number(v) for k, v in s.longitudinal.items()},
+            "lateral": None if s.lateral is None else {k: number(v) for k, v in s.lateral.items()},
+            "max": None if s.max is None else [number(x) for x in s.max],
+            "rate": number(s.rate),
+            "lag": number(s.lag),
+            "delay": number(s.delay),
+        }
+        for s in controls
     }
 
 

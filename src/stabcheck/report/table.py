@@ -333,19 +333,13 @@ def _render_condition(
     c = analysis.condition
     flight = f"V {shown(c.V, '.4g')}, ρ {shown(c.rho, '.4g')}, CL {shown(c.CL, '.3g')}"
     console.print(Text(f"{printable(c.name)}: {flight}, {c.axes} axes", style="bold cyan"))
+    if c.controls:
+        console.print(Text(printable(controls_line(c.controls))))
     table = modes_table(analysis)
     if _measure(console, table).maximum > console.width:
         table = modes_table(analysis, short=True)
     print_whole(console, table, keys=2)
-    for note in footnotes(analysis):
-        console.print(Text(note, style="dim"))
-    for motion in (analysis.longitudinal, analysis.lateral):
-        if motion is not None and motion.note:
-            console.print(Text(printable(f"unidentified: {motion.note}"), style="yellow"))
-    for name in _mode_names(analysis):
-        mode = analysis.modes.get(name)
-        if mode is not None and mode.ambiguous:
-            console.print(Text(printable(f"ambiguous: {mode.note}"), style="yellow"))
+    _mode_notes(console, analysis)
     if show_shapes:
         for motion_name in ("longitudinal", "lateral"):
             shapes = shapes_table(analysis, motion_name)
@@ -364,6 +358,40 @@ def _render_condition(
         from stabcheck.report import points_table
 
         points_table.render(cond, console, all_points)
+
+
+def _mode_notes(console: Console, analysis) -> None:
+    """The modes table's footnotes, then the unidentified and ambiguous notes."""
+    for note in footnotes(analysis):
+        console.print(Text(note, style="dim"))
+    for motion in (analysis.longitudinal, analysis.lateral):
+        if motion is not None and motion.note:
+            console.print(Text(printable(f"unidentified: {motion.note}"), style="yellow"))
+    for name in _mode_names(analysis):
+        mode = analysis.modes.get(name)
+        if mode is not None and mode.ambiguous:
+            console.print(Text(printable(f"ambiguous: {mode.note}"), style="yellow"))
+
+
+def controls_line(controls) -> str:
+    """``controls: elevator (longitudinal, max -25/+15 deg, lag 0.05 s), aileron (lateral, max ±15 deg)``: the
+    surfaces the condition's numbers give (its ``controls:`` block and AVL's), the motions each acts on and its
+    limits, so a surface applied is never applied unseen."""
+    parts = []
+    for control in controls:
+        motions = [m for m in ("longitudinal", "lateral") if getattr(control, m) is not None]
+        details = [" and ".join(motions) or "no motion"]
+        if control.max is not None:
+            low, high = control.max
+            details.append(f"max ±{high:g} deg" if low == -high else f"max {low:g}/+{high:g} deg")
+        if control.rate is not None:
+            details.append(f"rate {control.rate:g} deg/s")
+        if control.lag:
+            details.append(f"lag {control.lag:g} s")
+        if control.delay:
+            details.append(f"delay {control.delay:g} s")
+        parts.append(f"{control.name} ({', '.join(details)})")
+    return "controls: " + ", ".join(parts)
 
 
 def _condition_line(cond) -> str:

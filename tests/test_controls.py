@@ -373,3 +373,6 @@ def test_the_reports_list_the_surfaces_applied(run_cli, tmp_path):
     plain = DATA / "reference" / "etkin-747-cruise.yaml"
     assert "controls:" not in run_cli(plain).stdout
     assert "controls" not in json.loads(run_cli("--format", "json", plain).stdout)["files"][0]["conditions"][0]
+    html = tmp_path / "report.html"
+    assert run_cli("--format", "html", "-o", html, path).exit_code == 0
+    assert f"<p>{line}</p>" in html.read_text("utf-8")  # the same words in the HTML report

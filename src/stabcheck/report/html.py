@@ -20,6 +20,7 @@ from stabcheck.report import config_line
 from stabcheck.report.numbers import (
     FOOTNOTE,
     UNDAMPED_AT_ORDER,
+    controls_line,
     doubling_text,
     margin_text,
     mode_time,
@@ -344,6 +345,7 @@ def _condition(at: tuple, condition: dict, figures: dict) -> str:
         f'<section class="condition"><h3>{_verdict(condition.get("passed"))} {_e(condition.get("name"))}</h3>',
         f"<p>V {_number(flight.get('V'), 4)}, ρ {_number(flight.get('rho'), 4)}, CL {_number(flight.get('CL'))}, "
         f"{_e(flight.get('axes'))} axes: {passed} passed, {failed} failed</p>",
+        *([f"<p>{_e(controls_line(condition['controls']))}</p>"] if condition.get("controls") else []),
         "<h4>Checks</h4>",
         _checks_table(checks),
         *([_envelope(at, condition, figures)] if "points" in condition else []),

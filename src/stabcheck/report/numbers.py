@@ -85,3 +85,24 @@ def doubling_text(time_to_double, time_constant, time_to_half) -> str:
     if shown_time == "neutral":
         return "neutral: no time to double"
     return f"stable: no time to double ({shown_time} s)"
+
+
+def controls_line(controls: dict) -> str:
+    """``controls: elevator (longitudinal, max -25/+15 deg, lag 0.05 s), aileron (lateral, max ±15 deg)`` of the
+    JSON's ``controls`` record (report.json_report.controls_dict): the surfaces applied, the motions each acts on
+    and its limits, so that a surface is never applied unseen (the table and the HTML report)."""
+    parts = []
+    for name, control in controls.items():
+        motions = [m for m in ("longitudinal", "lateral") if control.get(m) is not None]
+        details = [" and ".join(motions) or "no motion"]
+        if control.get("max") is not None:
+            low, high = control["max"]
+            details.append(f"max ±{high:g} deg" if low == -high else f"max {low:g}/+{high:g} deg")
+        if control.get("rate") is not None:
+            details.append(f"rate {control['rate']:g} deg/s")
+        if control.get("lag"):
+            details.append(f"lag {control['lag']:g} s")
+        if control.get("delay"):
+            details.append(f"delay {control['delay']:g} s")
+        parts.append(f"{name} ({', '.join(details)})")
+    return "controls: " + ", ".join(parts)

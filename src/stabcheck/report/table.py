@@ -21,7 +21,16 @@ from rich.table import Table
 from rich.text import Text
 
 from stabcheck.report import config_line
-from stabcheck.report.numbers import FOOTNOTE, UNDAMPED_AT_ORDER, mode_time, root_text, roots_text, shown
+from stabcheck.report.json_report import controls_dict
+from stabcheck.report.numbers import (
+    FOOTNOTE,
+    UNDAMPED_AT_ORDER,
+    controls_line,
+    mode_time,
+    root_text,
+    roots_text,
+    shown,
+)
 from stabcheck.text_safety import printable
 from stabcheck.vocabulary import (
     DUTCH_ROLL,
@@ -334,7 +343,7 @@ def _render_condition(
     flight = f"V {shown(c.V, '.4g')}, ρ {shown(c.rho, '.4g')}, CL {shown(c.CL, '.3g')}"
     console.print(Text(f"{printable(c.name)}: {flight}, {c.axes} axes", style="bold cyan"))
     if c.controls:
-        console.print(Text(printable(controls_line(c.controls))))
+        console.print(Text(printable(controls_line(controls_dict(c.controls)))))
     table = modes_table(analysis)
     if _measure(console, table).maximum > console.width:
         table = modes_table(analysis, short=True)
@@ -371,27 +380,6 @@ def _mode_notes(console: Console, analysis) -> None:
         mode = analysis.modes.get(name)
         if mode is not None and mode.ambiguous:
             console.print(Text(printable(f"ambiguous: {mode.note}"), style="yellow"))
-
-
-def controls_line(controls) -> str:
-    """``controls: elevator (longitudinal, max -25/+15 deg, lag 0.05 s), aileron (lateral, max ±15 deg)``: the
-    surfaces the condition's numbers give (its ``controls:`` block and AVL's), the motions each acts on and its
-    limits, so a surface applied is never applied unseen."""
-    parts = []
-    for control in controls:
-        motions = [m for m in ("longitudinal", "lateral") if getattr(control, m) is not None]
-        details = [" and ".join(motions) or "no motion"]
-        if control.max is not None:
-            low, high = control.max
-            details.append(f"max ±{high:g} deg" if low == -high else f"max {low:g}/+{high:g} deg")
-        if control.rate is not None:
-            details.append(f"rate {control.rate:g} deg/s")
-        if control.lag:
-            details.append(f"lag {control.lag:g} s")
-        if control.delay:
-            details.append(f"delay {control.delay:g} s")
-        parts.append(f"{control.name} ({', '.join(details)})")
-    return "controls: " + ", ".join(parts)
 
 
 def _condition_line(cond) -> str:

@@ -84,6 +84,16 @@ rules:
       B: {I: [1.7, 2.5, 3.4], II-L: [1.9, 2.8, 3.8], II-C: [1.9, 2.8, 3.8]}
       C: {I: [1.3, 1.8, 2.6], II-L: [1.8, 2.5, 3.6], II-C: [1.0, 1.5, 2.0]}
 
+  mil-roll-rate-oscillation:                # section 3.3.2.2, p. 24; opt-in
+    min-ratio: {A: [0.60, 0.25, null], B: [0.25, 0.0, null], C: [0.60, 0.25, null]}   # p at the first minimum / p at the first peak [-]
+    bank-angle: 90.0                        # the aileron step held until the bank angle has changed this much [deg]
+
+  mil-sideslip-excursion:                   # section 3.3.2.4, p. 24; opt-in
+    max-adverse: {A: [6.0, 15.0, null], B: [10.0, 15.0, null], C: [10.0, 15.0, null]}   # delta beta / k [deg]
+    max-proverse: {A: [2.0, 4.0, null], B: [3.0, 4.0, null], C: [3.0, 4.0, null]}      # delta beta / k [deg]
+    min-window: 2.0                         # the excursion within 2 s ...
+    dutch-roll-periods: 0.5                 # ... or half a Dutch-roll period, whichever is greater
+
   # --- profiles cs-25 and cs-23: 14 CFR 25.181 and 23.181 (before Amendment 23-64), eCFR text ---
   cs-short-period-damping:                  # 25.181(a), 23.181(a): "heavily damped" has no number in the rule:
     min-damping-ratio: 0.30                 # zeta_sp >= [-]; stand-in: MIL-F-8785C Table IV, Level 1 Cat. B, p. 13

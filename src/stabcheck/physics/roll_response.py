@@ -83,3 +83,53 @@ def time_to_bank(
             return delay + t + brentq(_excess, 0.0, STEP, args=(Az, z, change), xtol=1e-12, rtol=1e-12)
         z, t = z_next, t + STEP
     return math.inf
+
+
+V_ROW, P_ROW = 0, 1  # the side velocity's and the roll rate's rows in the lateral state (v, p, r, phi)
+
+
+class StepResponse:
+    """The time histories after the step of one surface (module docstring), for the criteria that read more than
+    the bank angle (MIL-F-8785C §3.3.2.2 roll-rate oscillation, §3.3.2.4 sideslip excursion).
+
+    Times are from the command [s]: the pure delay d shifts the response, so the state is 0 until t = d. ``sense``
+    is +1 when the step commands a roll to the right (the rolling moment of B delta gives p' > 0 as the deflection
+    takes effect, also through a lag), -1 to the left and 0 when the surface gives no roll acceleration.
+    """
+
+    def __init__(self, condition: FlightCondition, control: Control, deflection: float) -> None:
+        self.Az, self.z0 = _augmented(condition, control, deflection)
+        self.delay = control.delay or 0.0
+        self.V = condition.V
+        self.sense = float(np.sign(self.Az[P_ROW, 4] * deflection))
+
+    def state(self, t: float) -> np.ndarray:
+        """(4,) the lateral state (v, p, r, phi) at the time ``t`` [s] from the command."""
+        from scipy.linalg import expm
+
+        s = t - self.delay
+        return np.zeros(4) if s <= 0 else (expm(self.Az * s) @ self.z0)[:4]
+
+    def extrema(self, row: int, end: float, step: float = STEP) -> list[tuple[float, float]]:
+        """The local extrema of the state ``row`` before the time ``end`` [s] from the command: (time [s], value)
+        in time order. Its rate (A_z z)[row] is bracketed where it changes sign on a grid of ``step`` seconds and
+        each zero refined by scipy.optimize.brentq (the response is linear, so the rate is exact at every time)."""
+        from scipy.linalg import expm
+        from scipy.optimize import brentq
+
+        def rate(s: float, z: np.ndarray) -> float:
+            return float((self.Az @ (expm(self.Az * s) @ z))[row])
+
+        one = expm(self.Az * step)
+        found: list[tuple[float, float]] = []
+        z, s, span = self.z0, 0.0, end - self.delay
+        before = float((self.Az @ z)[row])
+        while s < span:
+            h = min(step, span - s)
+            z_next = one @ z if h == step else expm(self.Az * h) @ z
+            after = float((self.Az @ z_next)[row])
+            if (before == 0.0 and s > 0) or before * after < 0:  # a rate of 0 at t = 0 (a lag's start) is no extremum
+                ds = 0.0 if before == 0.0 else brentq(rate, 0.0, h, args=(z,), xtol=1e-13, rtol=1e-13)
+                found.append((self.delay + s + ds, float((expm(self.Az * ds) @ z)[row])))
+            z, s, before = z_next, s + h, after
+        return found

@@ -25,9 +25,11 @@ from stabcheck.rules.mil import (
     phugoid,
     roll_mode,
     roll_performance,
+    roll_rate_oscillation,
     roll_spiral,
     short_period_damping,
     short_period_frequency,
+    sideslip_excursion,
 )
 from stabcheck.rules.mil import spiral as mil_spiral
 from stabcheck.rules.mil.levels import Grading, GradingStack
@@ -46,6 +48,8 @@ RULES: tuple[Rule, ...] = (
     mil_spiral.RULE,
     roll_spiral.RULE,
     roll_performance.RULE,
+    roll_rate_oscillation.RULE,
+    sideslip_excursion.RULE,
     *certification.RULES,
 )
 # The rules a configuration chooses (RULES), and the safety check (rules/safety.py), which every run adds.

@@ -73,7 +73,10 @@ def check(inputs: RuleInputs, rule: ControlRule, options: dict, grading: Grading
     v.set(judged & np.isnan(required), passed=NOT_EVALUATED, value=ratio, case=NO_LIMIT)
     with np.errstate(invalid="ignore"):
         level = best_level(lambda k: np.isnan(low[:, k - 1]) | (ratio >= low[:, k - 1]))
-        limit = np.choose(np.minimum(level, 3) - 1, [low[:, 0], low[:, 1], low[:, 2]])
+        # the limit of the Level met, or where that Level has none (Level 3 as shipped) the one just missed
+        k = np.minimum(level, 3) - 1
+        rows = np.arange(n)
+        limit = np.where(np.isnan(low[rows, k]), low[rows, np.maximum(k - 1, 0)], low[rows, k])
         for case in (JUDGED, NO_PEAK, NO_MINIMUM):
             rows = (kind == case) & ~np.isnan(required)
             graded(v, rows, grading, level, ratio, limit, ratio - required, case, None, "-")

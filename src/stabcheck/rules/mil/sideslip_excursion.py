@@ -92,7 +92,9 @@ def check(inputs: RuleInputs, rule: ControlRule, options: dict, grading: Grading
         k = np.minimum(level, 3) - 1
         rows = np.arange(n)
         value = np.where(side_adverse, adverse, proverse)
-        limit = np.where(side_adverse, adverse_max[rows, k], proverse_max[rows, k])
+        # the side's limit of the Level met, or where that Level has none (Level 3 as shipped) the one just missed
+        side_max = np.where(side_adverse[:, None], adverse_max, proverse_max)
+        limit = np.where(np.isnan(side_max[rows, k]), side_max[rows, np.maximum(k - 1, 0)], side_max[rows, k])
         v.set(stepped & no_limit, passed=NOT_EVALUATED, value=value, case=NO_LIMIT)
         for case, side in ((ADVERSE, side_adverse), (PROVERSE, ~side_adverse)):
             graded(v, stepped & ~no_limit & side, grading, level, value, limit, margin, case, None, "deg")

@@ -226,7 +226,7 @@ def test_a_proverse_aileron_yaw_gives_proverse_sideslip(tmp_path):
     adverse sense is that of the roll (β = v/V > 0, nose left, in a roll to the right)."""
     path = _variant(tmp_path, ("aileron: {Cld: -0.134, max: 15}", "aileron: {Cld: -0.134, Cnd: -0.06, max: 15}"))
     independent = Independent(path)
-    assert independent.sense == 1.0 or independent.sense == -1.0
+    assert independent.sense == -1.0  # Clda < 0: the positive aileron rolls left
     adverse, proverse = independent.sideslip()
     assert proverse > 0.1
     check = _checks(path, tmp_path)[BETA]
@@ -235,6 +235,10 @@ def test_a_proverse_aileron_yaw_gives_proverse_sideslip(tmp_path):
     # the plain Navion rolls left (Clda < 0, da > 0) and slips adversely to the left: beta < 0
     plain = Independent(NAVION)
     assert plain.sense == -1.0 and plain.sideslip()[1] == 0.0 and plain.sideslip()[0] > 1.0
+    # adverse yaw, physically: early in the left roll (p < 0) the nose yaws right (r > 0, Cnp < 0), away from the
+    # turn, and the wind comes from the left (v < 0, beta < 0)
+    v, p, r, _ = plain.x(0.5)
+    assert p < 0 and r > 0 and v < 0
 
 
 def test_the_actuator_lag_and_delay_enter_both_rules(tmp_path):

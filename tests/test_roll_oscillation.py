@@ -206,6 +206,17 @@ def test_a_low_damped_dutch_roll_with_strong_dihedral_makes_the_roll_rate_oscill
     assert "first minimum" in a.message and "Level 1 needs p_min/p_peak ≥ 0.60" in a.message
 
 
+def test_a_roll_rate_reversal_has_a_negative_ratio_and_misses_level_2_in_category_b(tmp_path):
+    """Clb -0.5 and Cnr -0.02: the roll rate reverses (its first minimum has the other sign), so even Category B's
+    Level 2 (0 %: the same sign) is missed."""
+    path = _variant(tmp_path, ("Clb: -0.074", "Clb: -0.5"), ("Cnr: -0.125", "Cnr: -0.02"))
+    ratio, _ = Independent(path).ratio()
+    assert ratio < 0
+    check = _checks(path, tmp_path, "B")[OSC]
+    assert check.value == pytest.approx(ratio, abs=1e-7) and check.level == 3 and check.limit == 0.0
+    assert check.margin == pytest.approx(ratio - 0.25, abs=1e-7)
+
+
 def test_a_roll_rate_that_does_not_oscillate_passes_with_ratio_one(tmp_path):
     """Without dihedral (Clb 0) the roll rate rises to 90° without a peak; with a heavily damped Dutch roll (Cnr
     -0.6) it peaks and then falls steadily: neither has a minimum after a peak, so the ratio is 1."""

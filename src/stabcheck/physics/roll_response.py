@@ -110,10 +110,11 @@ class StepResponse:
         s = t - self.delay
         return np.zeros(4) if s <= 0 else (expm(self.Az * s) @ self.z0)[:4]
 
-    def extrema(self, row: int, end: float, step: float = STEP) -> list[tuple[float, float]]:
+    def extrema(self, row: int, end: float, count: int | None = None, step: float = STEP) -> list[tuple[float, float]]:
         """The local extrema of the state ``row`` before the time ``end`` [s] from the command: (time [s], value)
-        in time order. Its rate (A_z z)[row] is bracketed where it changes sign on a grid of ``step`` seconds and
-        each zero refined by scipy.optimize.brentq (the response is linear, so the rate is exact at every time)."""
+        in time order, the first ``count`` only when given. Its rate (A_z z)[row] is bracketed where it changes
+        sign on a grid of ``step`` seconds and each zero refined by scipy.optimize.brentq (the response is linear,
+        so the rate is exact at every time)."""
         from scipy.linalg import expm
         from scipy.optimize import brentq
 
@@ -124,7 +125,7 @@ class StepResponse:
         found: list[tuple[float, float]] = []
         z, s, span = self.z0, 0.0, end - self.delay
         before = float((self.Az @ z)[row])
-        while s < span:
+        while s < span and (count is None or len(found) < count):
             h = min(step, span - s)
             z_next = one @ z if h == step else expm(self.Az * h) @ z
             after = float((self.Az @ z_next)[row])

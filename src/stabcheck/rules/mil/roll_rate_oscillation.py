@@ -59,7 +59,7 @@ def check(inputs: RuleInputs, rule: ControlRule, options: dict, grading: Grading
     for s in aileron_steps(inputs, v, lateral):
         i = s.row
         t_bank = time_to_bank(s.condition, s.control, s.deflection, change)
-        found = s.response.extrema(P_ROW, min(t_bank, HORIZON))
+        found = s.response.extrema(P_ROW, min(t_bank, HORIZON), count=2)
         extra["t_bank"][i], extra["deflection"][i] = t_bank, math.degrees(s.deflection)
         if found:
             extra["t_peak"][i], extra["peak"][i] = found[0]

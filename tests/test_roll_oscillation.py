@@ -230,6 +230,8 @@ def test_a_roll_rate_that_does_not_oscillate_passes_with_ratio_one(tmp_path):
         assert check.value == 1.0 and check.level == 1 and check.passed is True
         assert check.margin == pytest.approx(1.0 - 0.60, abs=1e-12)
         assert words in check.message and "no oscillation" in check.message and "ratio 1" in check.message
+        ungated = _checks(path, tmp_path, required_level=3)[OSC]
+        assert ungated.passed is None and words in ungated.message and "sets no Level 3 limit" in ungated.message
 
 
 def test_a_proverse_aileron_yaw_gives_proverse_sideslip(tmp_path):

@@ -7,6 +7,8 @@ held fixed. With the actuator's first-order lag tau the deflection obeys delta' 
 pure delay d shifts the whole response by d. The response is exact: the augmented system z = (x, delta, 1) is
 linear and constant, z(t) = expm(A_z t) z(0) (scipy.linalg.expm), and the time the bank angle first reaches the
 target is found by bracketing |phi| on a fine grid and refining the crossing with scipy.optimize.brentq.
+StepResponse gives the whole state after the step and the extrema of any of its rows, found the same way (the
+zeros of the row's rate), for the criteria that read the roll rate and the sideslip.
 """
 
 from __future__ import annotations

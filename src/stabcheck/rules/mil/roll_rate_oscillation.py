@@ -75,12 +75,12 @@ def check(inputs: RuleInputs, rule: ControlRule, options: dict, grading: Grading
         level = best_level(lambda k: np.isnan(low[:, k - 1]) | (ratio >= low[:, k - 1]))
         # the limit of the Level met, or where that Level has none (Level 3 as shipped) the one just missed
         k = np.minimum(level, 3) - 1
-        rows = np.arange(n)
-        limit = np.where(np.isnan(low[rows, k]), low[rows, np.maximum(k - 1, 0)], low[rows, k])
+        every = np.arange(n)
+        limit = np.where(np.isnan(low[every, k]), low[every, np.maximum(k - 1, 0)], low[every, k])
         for case in (JUDGED, NO_PEAK, NO_MINIMUM):
             rows = (kind == case) & ~np.isnan(required)
             graded(v, rows, grading, level, ratio, limit, ratio - required, case, None, "-")
-    v.extra.update(extra, level=level)
+    v.extra.update(extra, level=level, kind=kind)
     return v
 
 
@@ -94,9 +94,10 @@ def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading:
     before = f"before the bank angle changed {bank}°" if math.isfinite(x["t_bank"]) else f"in {HORIZON:.0f} s"
     step = f"{AILERON} step {x['deflection']:.3g}°"
     peak = f"{math.degrees(x['peak']):.3g}°/s at {x['t_peak']:.3g} s" if math.isfinite(x["peak"]) else ""
-    if case == NO_PEAK:
+    kind = int(v.extra["kind"][i])  # JUDGED, NO_PEAK or NO_MINIMUM, also where the case is NO_LIMIT
+    if kind == NO_PEAK:
         measured = f"roll rate without a peak {before} (no oscillation): ratio 1 ({step})"
-    elif case == NO_MINIMUM:
+    elif kind == NO_MINIMUM:
         measured = (
             f"roll rate without a minimum after its first peak ({peak}) {before} (no oscillation): ratio 1 ({step})"
         )

@@ -50,7 +50,6 @@ if TYPE_CHECKING:
 K = 1.0  # commanded phi_t / the phi_t §3.3.4 requires: the step is the §3.3.4 command's stand-in
 # cases (STEP_REASONS' codes are the not-evaluated ones)
 ADVERSE, PROVERSE, NO_LIMIT = 10, 11, 12
-SIDES = ("adverse", "proverse")
 
 
 def excursions(response: StepResponse, window: float) -> tuple[float, float]:
@@ -110,13 +109,14 @@ def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading:
     adverse_max = limits(per_category(options["max-adverse"], one)[0])
     proverse_max = limits(per_category(options["max-proverse"], one)[0])
     x = {key: float(a[i]) for key, a in v.extra.items()}
-    period = (
-        "no Dutch-roll oscillation"
-        if math.isnan(x["period"])
-        else f"half the Dutch-roll period {0.5 * x['period']:.3g} s"
-        if x["window"] > float(options["min-window"])
-        else f"{fmt(float(options['min-window']))} s ≥ half the Dutch-roll period"
-    )
+    periods = float(options["dutch-roll-periods"])
+    share = "half the Dutch-roll period" if periods == 0.5 else f"{periods:g} × the Dutch-roll period"
+    if math.isnan(x["period"]):
+        period = "no Dutch-roll oscillation"
+    elif x["window"] > float(options["min-window"]):
+        period = f"{share} {periods * x['period']:.3g} s"
+    else:
+        period = f"{fmt(float(options['min-window']))} s ≥ {share}"
     measured = (
         f"Δβ/k {x['adverse']:.3g}° adverse, {x['proverse']:.3g}° proverse within {x['window']:.3g} s ({period}; "
         f"k = 1, {AILERON} step {x['deflection']:.3g}°)"

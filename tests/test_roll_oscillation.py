@@ -173,7 +173,7 @@ def test_the_ratio_against_an_independent_simulation(path, category, tmp_path):
 
 
 @pytest.mark.parametrize("path", REFERENCES, ids=lambda p: p.stem)
-@pytest.mark.parametrize("category", ["A", "B"])
+@pytest.mark.parametrize("category", ["A", "B", "C"])
 def test_the_sideslip_against_an_independent_simulation(path, category, tmp_path):
     check = _checks(path, tmp_path, category)[BETA]
     adverse, proverse = Independent(path).sideslip()

@@ -1,6 +1,7 @@
-"""mil-roll-performance (MIL-F-8785C §3.3.4, Table IXa): the time to the bank-angle change after an aileron step
-against an independent simulation (scipy.integrate.solve_ivp and a bisection on the bank angle), the limits
-against the table (criteria/mil-f-8785c.md §3.5), the not-evaluated cases and the configuration."""
+"""mil-roll-performance (MIL-F-8785C §3.3.4, Tables IXa, IXb, IXf): the time to the bank-angle change after an
+aileron step against an independent simulation (scipy.integrate.solve_ivp and a bisection on the bank angle), the
+limits and speed ranges against the tables (criteria/mil-f-8785c.md §3.5, §10.3, §10.4), the speeds' validation,
+the not-evaluated cases and the configuration."""
 
 import math
 from pathlib import Path
@@ -12,6 +13,7 @@ from scipy.integrate import solve_ivp
 from stabcheck import config, engine
 from stabcheck.io.aircraft_file import load_file
 from stabcheck.physics.statespace import systems
+from stabcheck.rules.mil import roll_performance
 
 ROOT = Path(__file__).resolve().parent.parent
 CONTROLS = ROOT / "tests" / "data" / "reference" / "controls"
@@ -125,10 +127,181 @@ def test_not_evaluated_without_the_aileron_or_its_max(old, new, reason, tmp_path
     assert reason in check.message
 
 
-def test_classes_iii_and_iv_are_not_evaluated_with_the_reason(tmp_path):
-    for aircraft_class in ("III", "IV"):
-        check = _check(NAVION, tmp_path, aircraft_class, "A")
-        assert check.passed is None and "Tables IXf and IXb" in check.message
+# Table IXb (p. 28) and IXf (p. 30), transcribed from criteria/mil-f-8785c.md §10.3-§10.4:
+# Category -> speed range -> (angle [deg], Levels 1, 2, 3 [s])
+TABLE_IXB = {
+    "A": {
+        "VL": (30, [1.1, 1.6, 2.6]),
+        "L": (30, [1.1, 1.5, 2.0]),
+        "M": (90, [1.3, 1.7, 2.6]),
+        "H": (50, [1.1, 1.3, 2.6]),
+    },
+    "B": {
+        "VL": (90, [2.0, 2.8, 3.7]),
+        "L": (90, [1.7, 2.5, 3.4]),
+        "M": (90, [1.7, 2.5, 3.4]),
+        "H": (90, [1.7, 2.5, 3.4]),
+    },
+    "C": {
+        "VL": (30, [1.1, 1.3, 2.0]),
+        "L": (30, [1.1, 1.3, 2.0]),
+        "M": (30, [1.1, 1.3, 2.0]),
+        "H": (30, [1.1, 1.3, 2.0]),
+    },
+}
+TABLE_IXF = {
+    "A": {"L": (30, [1.8, 2.4, 3.0]), "M": (30, [1.5, 2.0, 3.0]), "H": (30, [2.0, 2.5, 3.0])},
+    "B": {"L": (30, [2.3, 3.9, 5.0]), "M": (30, [2.0, 3.3, 5.0]), "H": (30, [2.3, 3.9, 5.0])},
+    "C": {"L": (30, [2.5, 4.0, 6.0]), "M": (30, [2.5, 4.0, 6.0]), "H": (30, [2.5, 4.0, 6.0])},
+}
+KNOT_FT_S = 1852.0 / 3600.0 / 0.3048  # one knot [ft/s]
+SPEEDS = {"Vmin": 100.0, "Vo_min": 110.0, "Vo_max": 300.0, "Vmax": 350.0}  # [ft/s], an imperial file's
+
+
+def _with_speeds(tmp_path, speeds: dict, name: str = "navion-speeds.yaml"):
+    """The Navion reference file (V = 176 ft/s) with the aircraft speeds ``speeds``."""
+    lines = "".join(f"{k}: {v!r}\n" for k, v in speeds.items())
+    path = tmp_path / name
+    path.write_text(NAVION.read_text().replace("units: imperial\n", "units: imperial\n" + lines))
+    return path
+
+
+def expected_range(aircraft_class: str, speed: float, s: dict, level: int) -> str | None:
+    """The speed range of speed, written out from the criteria text (p. 27 Class IV, p. 30 Class III): Level 1 within
+    Vo_min..Vo_max, Levels 2 and 3 with Vmin, Vmax in their place."""
+    low, high = (s["Vo_min"], s["Vo_max"]) if level == 1 else (s["Vmin"], s["Vmax"])
+    if not low <= speed <= high:
+        return None
+    if aircraft_class == "IV":
+        if speed < s["Vmin"] + 20 * KNOT_FT_S:
+            return "VL"
+        if speed < 1.4 * s["Vmin"]:
+            return "L"
+        if 1.4 * low <= speed < 0.7 * s["Vmax"]:
+            return "M"
+        return "H" if speed >= 0.7 * s["Vmax"] else None
+    if speed < 1.8 * s["Vmin"]:
+        return "L"
+    return "M" if speed < 0.7 * s["Vmax"] else "H"
+
+
+def test_the_shipped_limits_are_tables_ixb_and_ixf():
+    options = config.defaults()["rules"][RULE]
+    for category, row in TABLE_IXB.items():
+        for name, (angle, times) in row.items():
+            assert options["class-iv-bank-angle"][category][name] == angle
+            assert options["class-iv-max-time"][category][name] == times
+    for category, row in TABLE_IXF.items():
+        for name, (angle, times) in row.items():
+            assert options["class-iii-bank-angle"] == angle
+            assert options["class-iii-max-time"][category][name] == times
+    assert options["class-iv-speed-ranges"] == {"low-offset-kt": 20.0, "medium-factor": 1.4, "high-factor": 0.7}
+    assert options["class-iii-speed-ranges"] == {"medium-factor": 1.8, "high-factor": 0.7}
+
+
+@pytest.mark.parametrize("aircraft_class", ["III", "IV"])
+def test_the_speed_ranges_and_their_boundaries(aircraft_class):
+    """Every boundary of p. 27 and p. 30, just below, at and just above, at Levels 1 and 2 (Vo_min > Vmin and
+    Vo_max < Vmax, so the two Levels' ranges differ), against the criteria text written out by hand."""
+    s = SPEEDS
+    offset = s["Vmin"] + 20 * KNOT_FT_S
+    edges = [s["Vmin"], s["Vo_min"], offset, 1.4 * s["Vmin"], 1.4 * s["Vo_min"], 1.8 * s["Vmin"]]
+    edges += [0.7 * s["Vmax"], s["Vo_max"], s["Vmax"]]
+    seen = set()
+    for edge in edges:
+        for V in (edge * (1 - 1e-9), edge, edge * (1 + 1e-9)):
+            for level in (1, 2, 3):
+                got = roll_performance.speed_range(aircraft_class, V, s, level, "imperial", RANGE_OPTIONS)
+                assert got == expected_range(aircraft_class, V, s, level), (V, level)
+                seen.add((got, level))
+    names = ("VL", "L", "M", "H") if aircraft_class == "IV" else ("L", "M", "H")
+    assert {(n, k) for n in names for k in (1, 2)} <= seen and (None, 1) in seen and (None, 2) in seen
+    if aircraft_class == "IV":  # 1.4 Vmin <= V < 1.4 Vo_min: M at Level 2, in no range at Level 1 (as transcribed)
+        V = 1.4 * s["Vmin"] + 1.0
+        assert roll_performance.speed_range("IV", V, s, 1, "imperial", RANGE_OPTIONS) is None
+        assert roll_performance.speed_range("IV", V, s, 2, "imperial", RANGE_OPTIONS) == "M"
+
+
+RANGE_OPTIONS = config.defaults()["rules"][RULE]
+# Speeds (Vmin = Vo_min, Vo_max = Vmax [ft/s]) that put the Navion's V = 176 ft/s in each range: by hand from
+# the boundaries (20 kt = 33.76 ft/s).
+PLACED = {
+    "IV": {"VL": (150.0, 400.0), "L": (130.0, 400.0), "M": (100.0, 400.0), "H": (100.0, 240.0)},
+    "III": {"L": (100.0, 400.0), "M": (90.0, 400.0), "H": (90.0, 240.0)},
+}
+
+
+@pytest.mark.parametrize("category", ["A", "B", "C"])
+@pytest.mark.parametrize(
+    ("aircraft_class", "name"),
+    [("IV", "VL"), ("IV", "L"), ("IV", "M"), ("IV", "H"), ("III", "L"), ("III", "M"), ("III", "H")],
+)
+def test_classes_iii_and_iv_against_the_tables_and_an_independent_simulation(aircraft_class, name, category, tmp_path):
+    low, high = PLACED[aircraft_class][name]
+    speeds = {"Vmin": low, "Vo_min": low, "Vo_max": high, "Vmax": high}
+    assert expected_range(aircraft_class, 176.0, speeds, 1) == name
+    path = _with_speeds(tmp_path, speeds)
+    check = _check(path, tmp_path, aircraft_class, category)
+    angle, times = (TABLE_IXB if aircraft_class == "IV" else TABLE_IXF)[category][name]
+    expected = independent_time(path, angle)
+    level = next((k for k, t in enumerate(times, 1) if expected <= t), 4)
+    assert check.value == pytest.approx(expected, abs=1e-6)
+    assert check.level == level and check.passed is (level == 1)
+    assert check.limit == times[min(level, 3) - 1]
+    assert check.margin == pytest.approx(times[0] - expected, abs=1e-6)
+    assert f"{angle}° in" in check.message and f"speed range {name}" in check.message
+
+
+def test_a_speed_outside_the_required_levels_ranges(tmp_path):
+    """V = 176 ft/s above Vo_max = 170 (below Vmax = 240): no Level 1 range, not evaluated with the reason; with
+    Level 2 required it is judged in range H (50° in Category A) at Level 2."""
+    speeds = {"Vmin": 100.0, "Vo_min": 110.0, "Vo_max": 170.0, "Vmax": 240.0}
+    path = _with_speeds(tmp_path, speeds)
+    check = _check(path, tmp_path, "IV", "A")
+    assert check.passed is None and check.margin is None
+    assert "V = 176 is in no speed range of Table IXb at Level 1 (from Vo_min 110 to Vo_max 170)" in check.message
+    cfg = config.load_config_file(_config(tmp_path).path, profile="mil-f-8785c", required_level=2)
+    result = engine.check_file(str(path), config=cfg, aircraft_class="IV", category="A")
+    check = {c.rule: c for c in result.conditions[0].checks}[RULE]
+    expected = independent_time(path, 50)
+    assert check.value == pytest.approx(expected, abs=1e-6)
+    assert check.margin == pytest.approx(1.3 - expected, abs=1e-6)
+    assert check.level == next((k for k, t in enumerate([1.1, 1.3, 2.6], 1) if expected <= t), 4)
+
+
+@pytest.mark.parametrize("aircraft_class", ["III", "IV"])
+def test_classes_iii_and_iv_without_the_speeds_are_not_evaluated_with_the_reason(aircraft_class, tmp_path):
+    table = "IXb" if aircraft_class == "IV" else "IXf"
+    check = _check(NAVION, tmp_path, aircraft_class, "A")
+    assert check.passed is None and f"Table {table}" in check.message
+    assert "the file gives no Vmin, Vo_min, Vo_max, Vmax" in check.message
+    partial = _with_speeds(tmp_path, {"Vmin": 100.0, "Vmax": 300.0})
+    check = _check(partial, tmp_path, aircraft_class, "A")
+    assert check.passed is None and check.message.endswith("the file gives no Vo_min, Vo_max")
+
+
+@pytest.mark.parametrize(
+    ("speeds", "key", "problem"),
+    [
+        ({"Vmin": -1.0}, "Vmin", "expected a positive number"),
+        ({"Vmin": 100.0, "Vo_min": 90.0}, "Vo_min", "expected Vo_min ≥ Vmin (100), found 90"),
+        ({"Vo_max": 300.0, "Vmax": 250.0}, "Vmax", "expected Vmax ≥ Vo_max (300), found 250"),
+        ({"Vo_min": 300.0, "Vo_max": 300.0}, "Vo_max", "expected Vo_max > Vo_min (300), found 300"),
+        ({"Vmin": 100.0, "Vmax": 50.0}, "Vmax", "expected Vmax > Vmin (100), found 50"),
+        ({"Vmin": "fast"}, "Vmin", "expected a number"),
+    ],
+)
+def test_the_speeds_are_validated_with_file_line_and_key(speeds, key, problem, tmp_path):
+    from stabcheck.io.aircraft_file import InputError
+
+    path = _with_speeds(tmp_path, speeds)
+    with pytest.raises(InputError) as caught:
+        load_file(path)
+    line = next(i for i, text in enumerate(path.read_text().splitlines(), 1) if text.startswith(f"{key}:"))
+    found = [p for p in caught.value.problems if p.path == (key,)]
+    assert found and problem in found[0].message, caught.value.problems
+    assert found[0].line == line and found[0].column is not None
+    assert f"{path}:{line}:" in str(caught.value)
 
 
 def test_a_file_without_controls_is_not_evaluated(tmp_path):

@@ -90,7 +90,8 @@ class FlightCondition:
     condition, the written ``altitude`` or else the altitude of its density (io.atmosphere.altitude_of_density),
     None when unknown (a record changed with ``dataclasses.replace`` keeps it: set it too). ``controls``: its
     control surfaces (Control), in the file's order, () without any. ``units``: the file's system, ``SI`` or
-    ``imperial`` (m g is then a weight in N or lbf).
+    ``imperial`` (m g is then a weight in N or lbf). ``speeds``: the aircraft's MIL-F-8785C speeds the file gives
+    (vocabulary.SPEED_KEYS -> speed in the file's units, as V), {} without them.
     """
 
     name: str
@@ -116,6 +117,7 @@ class FlightCondition:
     altitude_m: float | None = None
     controls: tuple[Control, ...] = ()
     units: str = "SI"
+    speeds: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True, slots=True)

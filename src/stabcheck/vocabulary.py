@@ -159,7 +159,21 @@ ACTUATOR_KEYS = ("lag", "delay")
 FORMAT_VERSIONS = (1,)
 UNITS = ("SI", "imperial")
 AXES = ("stability", "body")
-TOP_KEYS = ("stabcheck", "aircraft", "source", "units", "class", "reference", "mass", "controls", "conditions")
+# MIL-F-8785C's speeds (§1.4, Table IXb p. 27, IXf p. 30): the service envelope's Vmin and Vmax, the operational
+# envelope's Vo_min and Vo_max, in the file's speed units (docs/file-format.md §2).
+SPEED_KEYS = ("Vmin", "Vo_min", "Vo_max", "Vmax")
+TOP_KEYS = (
+    "stabcheck",
+    "aircraft",
+    "source",
+    "units",
+    "class",
+    *SPEED_KEYS,
+    "reference",
+    "mass",
+    "controls",
+    "conditions",
+)
 REFERENCE_KEYS = ("S", "c", "b")
 MASS_KEYS = ("m", "W", "A", "B", "C", "E", "avl")
 CONDITION_KEYS = (

@@ -74,8 +74,8 @@ rules:
     permitted: {A: false, B: true, C: true}
     min-damping-frequency: [0.5, 0.3, 0.15]  # zeta_RS omega_nRS must exceed these [rad/s]
 
-  mil-roll-performance:                     # section 3.3.4, Table IXa, p. 27 (Classes I, II-L, II-C); opt-in
-    bank-angle:                             # the bank-angle change [deg]
+  mil-roll-performance:                     # section 3.3.4, pp. 26-30; needs the surface named aileron
+    bank-angle:                             # Table IXa, p. 27 (Classes I, II-L, II-C): the bank-angle change [deg]
       A: {I: 60.0, II-L: 45.0, II-C: 45.0}
       B: {I: 60.0, II-L: 45.0, II-C: 45.0}
       C: {I: 30.0, II-L: 30.0, II-C: 25.0}
@@ -83,6 +83,26 @@ rules:
       A: {I: [1.3, 1.7, 2.6], II-L: [1.4, 1.9, 2.8], II-C: [1.4, 1.9, 2.8]}
       B: {I: [1.7, 2.5, 3.4], II-L: [1.9, 2.8, 3.8], II-C: [1.9, 2.8, 3.8]}
       C: {I: [1.3, 1.8, 2.6], II-L: [1.8, 2.5, 3.6], II-C: [1.0, 1.5, 2.0]}
+    class-iv-bank-angle:                    # Table IXb, p. 28 (Class IV): [deg] by Category and speed range
+      A: {VL: 30.0, L: 30.0, M: 90.0, H: 50.0}
+      B: {VL: 90.0, L: 90.0, M: 90.0, H: 90.0}
+      C: {VL: 30.0, L: 30.0, M: 30.0, H: 30.0}
+    class-iv-max-time:                      # Levels 1, 2, 3 [s]
+      A: {VL: [1.1, 1.6, 2.6], L: [1.1, 1.5, 2.0], M: [1.3, 1.7, 2.6], H: [1.1, 1.3, 2.6]}
+      B: {VL: [2.0, 2.8, 3.7], L: [1.7, 2.5, 3.4], M: [1.7, 2.5, 3.4], H: [1.7, 2.5, 3.4]}
+      C: {VL: [1.1, 1.3, 2.0], L: [1.1, 1.3, 2.0], M: [1.1, 1.3, 2.0], H: [1.1, 1.3, 2.0]}
+    class-iv-speed-ranges:                  # p. 27: VL < Vmin + 20 kt <= L < 1.4 Vmin; 1.4 Vo_min <= M < 0.7 Vmax <= H
+      low-offset-kt: 20.0                   #   (Level 1: Vo_min, Vo_max; Levels 2, 3: Vmin, Vmax in their place)
+      medium-factor: 1.4
+      high-factor: 0.7
+    class-iii-bank-angle: 30.0              # Table IXf, p. 30 (Class III) [deg]
+    class-iii-max-time:                     # Levels 1, 2, 3 [s] by Category and speed range
+      A: {L: [1.8, 2.4, 3.0], M: [1.5, 2.0, 3.0], H: [2.0, 2.5, 3.0]}
+      B: {L: [2.3, 3.9, 5.0], M: [2.0, 3.3, 5.0], H: [2.3, 3.9, 5.0]}
+      C: {L: [2.5, 4.0, 6.0], M: [2.5, 4.0, 6.0], H: [2.5, 4.0, 6.0]}
+    class-iii-speed-ranges:                 # p. 30: Vo_min <= L < 1.8 Vmin <= M < 0.7 Vmax <= H <= Vo_max
+      medium-factor: 1.8
+      high-factor: 0.7
 
   # --- profiles cs-25 and cs-23: 14 CFR 25.181 and 23.181 (before Amendment 23-64), eCFR text ---
   cs-short-period-damping:                  # 25.181(a), 23.181(a): "heavily damped" has no number in the rule:

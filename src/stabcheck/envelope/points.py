@@ -72,4 +72,5 @@ def point_condition(condition, names, values, filename: str = "<text>") -> Fligh
         avl=condition.avl,
         marks=condition.marks,
         units=condition.units,
+        speeds=condition.speeds,
     )

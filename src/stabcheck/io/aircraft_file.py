@@ -30,6 +30,7 @@ from stabcheck.vocabulary import (
     FORMAT_VERSIONS,
     MASS_KEYS,
     REFERENCE_KEYS,
+    SPEED_KEYS,
     TOP_KEYS,
     UNITS,
 )
@@ -161,7 +162,11 @@ def _aircraft(check: Checker, data: Any, base: Path) -> dict | None:
             )
         return None
     controls = [(top["controls"], ("controls",))] if "controls" in top else []  # merged into every condition
-    built = [_condition(check, item, i, units or "SI", ref, mass, base, controls) for i, item in enumerate(conditions)]
+    speeds = _speeds(check, top)
+    built = [
+        _condition(check, item, i, units or "SI", ref, mass, base, controls, speeds)
+        for i, item in enumerate(conditions)
+    ]
     aircraft_class = check.text(top["class"], ("class",), CLASSES) if "class" in top else None
     return {
         "name": name,
@@ -170,6 +175,27 @@ def _aircraft(check: Checker, data: Any, base: Path) -> dict | None:
         "conditions": tuple(c for c in built if c),
         "class": aircraft_class,
     }
+
+
+def _speeds(check: Checker, top: dict) -> dict:
+    """The MIL-F-8785C speeds the file gives (vocabulary.SPEED_KEYS, positive, in the file's speed units), in
+    order: Vmin <= Vo_min < Vo_max <= Vmax (each pair the file gives; a problem at the higher key); {} after a
+    problem."""
+    numbers = {k: check.number(top[k], (k,), positive=True) for k in SPEED_KEYS if k in top}
+    speeds = {k: v for k, v in numbers.items() if v is not None}
+    if len(speeds) < len(numbers):
+        return {}
+    given = [k for k in SPEED_KEYS if k in speeds]
+    ok = True
+    for j, high in enumerate(given):
+        for low in given[:j]:
+            equal_allowed = (low, high) in (("Vmin", "Vo_min"), ("Vo_max", "Vmax"))
+            if speeds[high] < speeds[low] or (speeds[high] == speeds[low] and not equal_allowed):
+                relation = "≥" if equal_allowed else ">"
+                check.fail((high,), f"expected {high} {relation} {low} ({speeds[low]:g}), found {speeds[high]:g}")
+                ok = False
+                break
+    return speeds if ok else {}
 
 
 def _mass_block(check: Checker, value: Any, path: tuple, required: bool, base: Path) -> dict:
@@ -198,6 +224,7 @@ def _condition(
     base_mass: dict,
     base: Path,
     top_controls: list | None = None,
+    speeds: dict | None = None,
 ) -> FlightCondition | None:
     path = ("conditions", index)
     cond = check.mapping(item, path, CONDITION_KEYS, ("V",))
@@ -306,6 +333,7 @@ def _condition(
         warnings=warnings,
         marks=written_marks(check, path + (block,), block, written),
         units=units,
+        speeds=dict(speeds or {}),
     )
 
 

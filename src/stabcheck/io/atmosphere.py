@@ -23,6 +23,7 @@ M0 = 0.0289644  # sea-level molar mass of air [kg/mol]
 R_EARTH = 6_356_766.0  # effective earth radius for geopotential altitude [m]
 P0 = 101_325.0  # sea-level pressure [Pa]
 FOOT = 0.3048  # [m]
+KNOT = 1852.0 / 3600.0  # [m/s], exact (the international nautical mile per hour)
 SLUG_PER_FT3 = 0.3048**3 / 14.593902937  # one kg/m^3 in slug/ft^3
 
 MIN_ALTITUDE_M = -5_000.0
@@ -150,3 +151,8 @@ def altitude_of_density(rho: np.ndarray | float, units: str) -> np.ndarray:
     [kg/m^3 or slug/ft^3]; NaN outside the table."""
     rho = np.asarray(rho, float)
     return altitude_si(rho / SLUG_PER_FT3 if units == "imperial" else rho)
+
+
+def knots(value: float, units: str) -> float:
+    """``value`` knots as a speed in the file's units (m/s for SI, ft/s for imperial)."""
+    return value * KNOT / (FOOT if units == "imperial" else 1.0)

@@ -11,6 +11,7 @@ import pytest
 
 from stabcheck import config, engine
 from stabcheck.io.aircraft_file import load_file
+from stabcheck.rules import REGISTRY
 from stabcheck.rules.certification import damping_ratio_for_cycles
 from tests import builders
 
@@ -149,6 +150,11 @@ def test_an_unstable_static_margin_and_wrong_signs_fail(tmp_path):
     assert checks["dihedral-effect"].passed is False and checks["dihedral-effect"].margin == pytest.approx(-0.02)
 
 
+def without_controls(profile: str) -> list:
+    """The profile's rules that a condition without control surfaces gets (rules.base.Rule.needs_controls)."""
+    return [r for r in config.defaults()["profiles"][profile] if not REGISTRY[r].needs_controls]
+
+
 @pytest.mark.parametrize("profile", ["cs-25", "cs-23"])
 def test_the_shipped_747_and_navion_under_each_profile(profile):
     """Expected by hand from the published derivatives and roots:
@@ -170,7 +176,7 @@ def test_the_shipped_747_and_navion_under_each_profile(profile):
     ):
         checks = _checks(path, profile)
         dutch = "cs-25-dutch-roll-damping" if profile == "cs-25" else "cs-23-dutch-roll-damping"
-        assert list(checks) == config.defaults()["profiles"][profile]
+        assert list(checks) == without_controls(profile)  # the rate of roll needs controls: omitted here
         assert all(c.passed is True for c in checks.values()), [c.message for c in checks.values()]
         assert checks["cs-short-period-damping"].value == pytest.approx(expected["short"], rel=0.005)
         assert checks[dutch].value == pytest.approx(expected["dutch"], rel=0.01)
@@ -251,8 +257,9 @@ def test_a_cs_rule_runs_outside_its_profile_and_the_options_are_checked(project,
 def test_every_format_reports_the_certification_checks(profile, fmt, run_cli):
     result = run_cli("--profile", profile, "--format", fmt, NAVION)
     assert result.exit_code == 0, result.stderr
-    for rule_id in config.defaults()["profiles"][profile]:
+    for rule_id in without_controls(profile):
         assert rule_id in result.stdout
+    assert "rate-of-roll" not in result.stdout  # needs control surfaces; the file has none
     if fmt == "json":
         for check in _json_checks(result).values():
             assert check["margin"] > 0 and check["margin_unit"] is not None and check["source"]

@@ -304,13 +304,18 @@ def test_the_speeds_are_validated_with_file_line_and_key(speeds, key, problem, t
     assert f"{path}:{line}:" in str(caught.value)
 
 
-def test_a_file_without_controls_is_not_evaluated(tmp_path):
-    check = _check(ROOT / "aircraft" / "navion.yaml", tmp_path)
-    assert check.passed is None and "no control surface named 'aileron'" in check.message
+def test_a_file_without_controls_does_not_get_the_rule(tmp_path):
+    """No control surface at all: the rule is omitted (rules.base.Rule.needs_controls); tests/test_control_rules.py
+    holds the whole reports against the profile without it."""
+    result = engine.check_file(
+        str(ROOT / "aircraft" / "navion.yaml"), config=_config(tmp_path), aircraft_class="I", category="B"
+    )
+    assert result.error is None and result.conditions[0].checks
+    assert RULE not in {c.rule for c in result.conditions[0].checks}
 
 
-def test_the_rule_is_opt_in_and_configurable(tmp_path):
-    assert RULE not in config.defaults()["profiles"]["mil-f-8785c"]
+def test_the_rule_is_in_the_profile_and_configurable(tmp_path):
+    assert RULE in config.defaults()["profiles"]["mil-f-8785c"]
     text = f"rules:\n  {RULE}:\n    enabled: true\n    max-time:\n      A:\n        I: [0.5, 0.6, 0.7]\n"
     check = _check(NAVION, tmp_path, "I", "A", text=text)
     assert check.level == 4 and check.passed is False
@@ -363,7 +368,11 @@ def test_23_157_caps_the_time_of_a_heavy_airplane(tmp_path):
     assert _rate_of_roll(CONTROLS / "etkin-747-cruise-controls.yaml", tmp_path, "    takeoff: true\n").limit == 10.0
 
 
-def test_23_157_is_opt_in_and_not_evaluated_without_the_aileron(tmp_path):
-    assert CS23 not in config.defaults()["profiles"]["cs-23"]
-    check = _rate_of_roll(ROOT / "aircraft" / "navion.yaml", tmp_path)
+def test_23_157_is_in_the_cs_23_profile_and_not_evaluated_without_the_aileron(tmp_path):
+    assert CS23 in config.defaults()["profiles"]["cs-23"]
+    path = tmp_path / "navion-no-aileron.yaml"
+    path.write_text(NAVION.read_text().replace("      aileron: {Cld: -0.134, max: 15}\n", ""))
+    check = _rate_of_roll(path, tmp_path)
     assert check.passed is None and check.margin is None and "no control surface named 'aileron'" in check.message
+    result = engine.check_file(str(ROOT / "aircraft" / "navion.yaml"), config=config.default_config("cs-23"))
+    assert CS23 not in {c.rule for c in result.conditions[0].checks}  # no control surface at all: omitted

@@ -74,7 +74,7 @@ rules:
     permitted: {A: false, B: true, C: true}
     min-damping-frequency: [0.5, 0.3, 0.15]  # zeta_RS omega_nRS must exceed these [rad/s]
 
-  mil-roll-performance:                     # section 3.3.4, pp. 26-30; needs the surface named aileron
+  mil-roll-performance:                     # section 3.3.4, pp. 26-30; steps the surface named aileron
     bank-angle:                             # Table IXa, p. 27 (Classes I, II-L, II-C): the bank-angle change [deg]
       A: {I: 60.0, II-L: 45.0, II-C: 45.0}
       B: {I: 60.0, II-L: 45.0, II-C: 45.0}
@@ -114,7 +114,7 @@ rules:
     cycles-below: 7                         # N below altitude-ft (zeta_d >= 0.0523)
     cycles-above: 13                        # N at or above altitude-ft (zeta_d >= 0.0282)
     altitude-ft: 18000.0                    # [ft], standard-atmosphere altitude of the condition
-  cs-23-rate-of-roll:                       # 23.157: "from a steady 30° banked turn through an angle of 60°"; opt-in
+  cs-23-rate-of-roll:                       # 23.157: "from a steady 30° banked turn through an angle of 60°"
     bank-angle-change: 60.0                 # [deg]
     takeoff: false                          # true: (a) takeoff; false: (b) approach (the shorter time)
     weight-lb: 6000.0                       # "6,000 pounds or less" [lb]
@@ -149,6 +149,7 @@ profiles:
     - mil-roll-mode
     - mil-spiral
     - mil-roll-spiral
+    - mil-roll-performance                  # needs control surfaces: omitted for a condition without any
   cs-25:
     - cs-short-period-damping
     - cs-25-dutch-roll-damping
@@ -158,6 +159,7 @@ profiles:
   cs-23:
     - cs-short-period-damping
     - cs-23-dutch-roll-damping
+    - cs-23-rate-of-roll                    # needs control surfaces: omitted for a condition without any
     - static-margin
     - weathercock-stability
     - dihedral-effect

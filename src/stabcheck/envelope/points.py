@@ -18,7 +18,7 @@ from stabcheck.envelope.grid import point_name
 from stabcheck.io.aircraft_file import InputError
 from stabcheck.io.conditions import flight_condition, resolve
 from stabcheck.io.problems import Problem
-from stabcheck.model import FlightCondition
+from stabcheck.model import Control, FlightCondition
 from stabcheck.physics.stack import KEYS, ConditionStack
 from stabcheck.vocabulary import MOTIONS
 
@@ -52,7 +52,16 @@ def build_points(condition, names, rows) -> BuiltPoints:
         else:
             derivatives[motion] = np.stack([d[k][valid] for k in KEYS[motion]], 1).astype(float)
         present[motion] = np.full(int(valid.sum()), d is not None)
-    stack = ConditionStack({k: v[valid] for k, v in resolved.flight.items()}, derivatives, present)
+    controls = tuple(
+        (
+            Control(written.name, None, None, written.max, written.rate, written.lag, written.delay),
+            None if lon is None else {k: np.asarray(x, float)[valid] for k, x in lon.items()},
+            None if lat is None else {k: np.asarray(x, float)[valid] for k, x in lat.items()},
+        )
+        for written, lon, lat in resolved.controls  # dimensional at each point's own numbers: io.conditions.resolve
+    )
+    flight = {k: v[valid] for k, v in resolved.flight.items()}
+    stack = ConditionStack(flight, derivatives, present, None, controls, condition.units, condition.speeds)
     return BuiltPoints(stack, valid, problems)
 
 

@@ -27,7 +27,7 @@ References: docs/physics.md §1.1-1.6; the modules named above.
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -63,13 +63,20 @@ class ConditionStack:
     altitude in metres whatever the units, model.FlightCondition.altitude_m); ``derivatives``: motion ->
     (N, keys) float in the order of vocabulary.LONGITUDINAL_KEYS / LATERAL_KEYS (NaN rows where
     absent); ``present``: motion -> (N,) bool. ``conditions``: the model.FlightCondition of each row
-    when the stack was built from them (the views take names, lines and categories from there).
+    when the stack was built from them (the views take names, lines and categories from there). A stack built
+    from arrays (the points of a sweep or uncertainty, envelope.points.build_points) carries its condition's
+    control surfaces in ``controls``: per surface (model.Control with its name and limits, {key: (N,)} of its
+    dimensional longitudinal derivatives or None, the same for the lateral ones), and the file's ``units`` and
+    aircraft ``speeds`` (model.FlightCondition.speeds), which ``condition(i)`` gives its rows.
     """
 
     flight: dict
     derivatives: dict
     present: dict
     conditions: tuple | None = None
+    controls: tuple = ()
+    units: str = "SI"
+    speeds: dict = field(default_factory=dict)
 
     @property
     def n(self) -> int:
@@ -143,12 +150,25 @@ class ConditionStack:
 
     def take(self, start: int, stop: int) -> ConditionStack:
         """Rows start:stop, as a stack of their own."""
+
+        def rows(d: dict | None) -> dict | None:
+            return None if d is None else {k: v[start:stop] for k, v in d.items()}
+
         return ConditionStack(
             {k: v[start:stop] for k, v in self.flight.items()},
             {k: v[start:stop] for k, v in self.derivatives.items()},
             {k: v[start:stop] for k, v in self.present.items()},
             None if self.conditions is None else self.conditions[start:stop],
+            tuple((control, rows(lon), rows(lat)) for control, lon, lat in self.controls),
+            self.units,
+            self.speeds,
         )
+
+    def controlled(self) -> np.ndarray:
+        """(N,) bool: the row's condition has a control surface."""
+        if self.conditions is not None:
+            return np.array([bool(c.controls) for c in self.conditions], bool).reshape(self.n)
+        return np.full(self.n, bool(self.controls))
 
     def block(self, motion: str) -> dict:
         """The derivatives of one motion: key -> (N,)."""
@@ -166,6 +186,13 @@ class ConditionStack:
             m: (dict(zip(KEYS[m], map(float, self.derivatives[m][i]), strict=True)) if self.present[m][i] else None)
             for m in MOTIONS
         }
+
+        def row(d: dict | None) -> dict | None:
+            return None if d is None else {k: float(v[i]) for k, v in d.items()}
+
+        controls = tuple(
+            replace(control, longitudinal=row(lon), lateral=row(lat)) for control, lon, lat in self.controls
+        )
         return FlightCondition(
             f"#{i}",
             f["V"],
@@ -181,6 +208,9 @@ class ConditionStack:
             blocks[MOTIONS[1]],
             CLa=opt["CLa"],
             altitude_m=opt["altitude_m"],
+            controls=controls,
+            units=self.units,
+            speeds=self.speeds,
         )
 
 

@@ -17,9 +17,11 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from stabcheck import config as _config
 from stabcheck.rules import ambiguity, certification, notes, safety
-from stabcheck.rules.base import FAIL, Check, Rule
+from stabcheck.rules.base import FAIL, NOT_EVALUATED, OMITTED, Check, Rule
 from stabcheck.rules.mil import (
     dutch_roll,
     phugoid,
@@ -33,7 +35,7 @@ from stabcheck.rules.mil import spiral as mil_spiral
 from stabcheck.rules.mil.levels import Grading, GradingStack
 
 if TYPE_CHECKING:
-    from stabcheck.rules.base import AnalysisView
+    from stabcheck.rules.base import AnalysisView, Verdicts
     from stabcheck.rules.inputs import RuleInputs
 
 RULES: tuple[Rule, ...] = (
@@ -65,7 +67,17 @@ def evaluate_rules(inputs: RuleInputs, config: _config.Config, grading: GradingS
     verdicts = [
         ambiguity.judge(REGISTRY[rule_id], inputs, options, grading) for rule_id, options in config.rules.items()
     ]
+    if inputs.controlled is not None:
+        for v in verdicts:
+            if v.rule.needs_controls:
+                omit(v, ~inputs.controlled)
     return safety.enforce_safety(inputs, verdicts)
+
+
+def omit(v: Verdicts, rows: np.ndarray) -> None:
+    """Rows of a rule that needs control surfaces whose condition has none (rules.base.Rule.needs_controls): not
+    evaluated and not reported (checks_of, reported)."""
+    v.set(rows, passed=NOT_EVALUATED, value=np.nan, limit=np.nan, margin=np.nan, level=0, case=OMITTED)
 
 
 def checks_of(verdicts: list, i: int, analysis: AnalysisView, config: _config.Config, grading: Grading) -> list[Check]:
@@ -74,13 +86,18 @@ def checks_of(verdicts: list, i: int, analysis: AnalysisView, config: _config.Co
     return [
         v.check(i, analysis, config.rules.get(v.rule_id, {}), grading)
         for v in verdicts
-        if v.rule_id != safety.RULE.id or v.passed[i] == FAIL
+        if (v.rule_id != safety.RULE.id or v.passed[i] == FAIL) and v.case[i] != OMITTED
     ]
 
 
 def reported(verdicts: list) -> list:
-    """The verdicts a report of these rows shows: every rule's, and the safety check's where it fails at a row."""
-    return [v for v in verdicts if v.rule_id != safety.RULE.id or (v.passed == FAIL).any()]
+    """The verdicts a report of these rows shows: every rule's but one omitted at every row (a rule that needs
+    control surfaces, on conditions without any), and the safety check's where it fails at a row."""
+    return [
+        v
+        for v in verdicts
+        if (v.rule_id != safety.RULE.id or (v.passed == FAIL).any()) and not (v.case == OMITTED).all()
+    ]
 
 
 def needs(rule_ids: Iterable[str]) -> set:

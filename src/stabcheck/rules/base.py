@@ -44,6 +44,7 @@ class AnalysisView(Protocol):
 ABSENT = -1  # the motion is absent from the file: not evaluated
 NOT_FOUND = -2  # the mode could not be identified: fails
 AMBIGUOUS = -3  # the mode could not be separated from another: fails
+OMITTED = -4  # a rule that needs control surfaces, on a condition without any: not reported at all
 # passed codes
 PASS, FAIL, NOT_EVALUATED = 1, 0, -1
 
@@ -57,6 +58,9 @@ class Rule:
     line for people; ``evaluate_stack`` the test on N conditions and ``message`` the text of one row;
     ``graded`` rules report a MIL-F-8785C Level and ``needs`` the inputs they need (``class``,
     ``category``, ``CLa``); ``details(verdicts, i)`` (name, value) pairs a check adds to its JSON.
+    ``needs_controls``: the rule simulates a control input, so a condition with no control surface at all (no
+    ``controls`` block and none from AVL) does not get the rule (rules.evaluate_rules, case OMITTED: no row in
+    its report), and the file is checked exactly as before control inputs existed.
     Limits are never here: they are options in data/profiles.yaml.
     """
 
@@ -70,6 +74,7 @@ class Rule:
     graded: bool = False
     needs: tuple = ()
     details: Callable | None = None
+    needs_controls: bool = False
 
 
 @dataclass(frozen=True, slots=True)

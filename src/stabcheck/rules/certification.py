@@ -362,5 +362,6 @@ RULES = (
         "a 60° bank change after an aileron step within the time 23.157 allows by weight",
         rate_of_roll,
         rate_of_roll_message,
+        needs_controls=True,
     ),
 )

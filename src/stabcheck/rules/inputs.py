@@ -56,8 +56,9 @@ class RuleInputs:
     coefficients of physics.nondimensional.static_coefficients (Cma, CLa, CLa_source, Cnb, Clb; NaN where the
     motion is absent) and ``altitude_m`` (N,) the standard-atmosphere altitude [m], NaN where unknown;
     ``condition(i)`` the model.FlightCondition of row i (its control surfaces, for the rules that simulate a
-    control input: rules/mil/roll_performance.py), None when the stack holds no model.FlightCondition (the points
-    of a sweep, built from arrays).
+    control input: rules/mil/roll_performance.py; physics.stack.ConditionStack.condition, built from the arrays
+    for the points of a sweep), None only for inputs built without a stack; ``controlled`` (N,) whether the row's
+    condition has any control surface (ConditionStack.controlled; None: every row).
 
     ``from_stack(sa)`` reads the best-scored reading of each motion, with the identification's near-tie flags
     in ``ambiguous``; ``readings(sa)`` gives the two readings the rules judge where a near tie has a rival
@@ -80,6 +81,7 @@ class RuleInputs:
     altitude_m: np.ndarray
     alternatives: tuple[RuleInputs, RuleInputs] | None = None
     condition: Callable[[int], FlightCondition] | None = None
+    controlled: np.ndarray | None = None
 
     def readings_of(self) -> tuple[RuleInputs, RuleInputs] | None:
         """(best, rival) of ``readings``, or None when no row has an ambiguous rival reading."""
@@ -156,7 +158,8 @@ class RuleInputs:
             static,
             altitude,
             alternatives,
-            None if sa.stack.conditions is None else sa.stack.condition,
+            sa.stack.condition,
+            sa.stack.controlled(),
         )
 
 

@@ -255,4 +255,5 @@ RULE = Rule(
     message,
     graded=True,
     needs=("class", "category"),
+    needs_controls=True,
 )

@@ -26,10 +26,11 @@ which gives a smaller Kn for a stable aircraft).
 
 14 CFR 23.157 (same edition): the airplane must roll "from a steady 30° banked turn through an angle of 60°"
 (a) at takeoff within 5 s (6,000 lb or less; above, (W + 500)/1,300 s, at most 10 s) and (b) on approach within
-4 s (above 6,000 lb, (W + 2,800)/2,200 s, at most 7 s): ``cs-23-rate-of-roll``, opt-in, the time to a 60° bank
-change after the step of the surface named ``aileron`` to its ``max`` (rules.mil.roll_performance.step_times, the
-exact lateral linear model). A steady banked turn held by fixed trim controls is an equilibrium of the linear
-model, so the change from it is the step response from wings level. W = m g of the condition, in lb. The file
+4 s (above 6,000 lb, (W + 2,800)/2,200 s, at most 7 s): ``cs-23-rate-of-roll``, in the profile (omitted for a
+condition without control surfaces: Rule.needs_controls), the time to a 60° bank change after the step of the
+surface named ``aileron`` to its ``max`` (rules.mil.roll_performance.step_times, the exact lateral linear model).
+A steady banked turn held by fixed trim controls is an equilibrium of the linear model, so the change from it is
+the step response from wings level. W = m g of the condition, in lb. The file
 does not say whether the condition is the takeoff or the approach configuration: option ``takeoff`` (default
 false: (b), whose time is the shorter at every weight).
 

@@ -35,6 +35,10 @@ the surface named ``aileron`` stepped to its ``max`` stands in for it (the small
 right and left), the rudder held fixed, from wings-level trim: physics.roll_response (the exact lateral linear
 model, with the actuator's lag and delay when given).
 
+In the ``mil-f-8785c`` profile; a condition without any control surface does not get the rule at all
+(Rule.needs_controls, docs/rules.md §12). Swept and uncertain points have their condition's surfaces
+(physics.stack.ConditionStack.controls).
+
 Margin (docs/rules.md §6): the required Level's time minus the time achieved to the required Level's bank angle
 [s]. Not evaluated (with the reason): no surface named ``aileron``, no ``max``, no table row for the Class and
 Category, a Class III or IV aircraft without the speeds, or a speed outside the required Level's ranges.
@@ -67,7 +71,7 @@ JUDGED, NOT_REACHED, NO_AILERON, NO_MAX, NO_TABLE, NO_CONDITION, NO_ROLLING, NO_
 REASONS = {
     NO_AILERON: f"not evaluated: the condition has no control surface named {AILERON!r}",
     NO_MAX: f"not evaluated: the {AILERON!r} surface has no max deflection",
-    NO_CONDITION: "not evaluated: the control surfaces of a swept or generated point do not reach the rules",
+    NO_CONDITION: "not evaluated: the rule inputs give no flight conditions (their control surfaces)",
     NO_ROLLING: f"not evaluated: the {AILERON!r} surface gives no lateral derivatives",
 }
 

@@ -189,7 +189,7 @@ def check(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack) 
     v.set(lateral & ~by_speed & ~tabled, passed=NOT_EVALUATED, case=NO_TABLE)
     v.set(judged_speeds & ~tabled, passed=NOT_EVALUATED, case=NO_RANGE)
     pending = lateral & tabled & (~by_speed | judged_speeds)
-    time, deflection = step_times(inputs, v, pending, np.where(pending[:, None], change, np.nan))
+    time, deflection = step_times(inputs, v, pending, change)
     simulated = pending & ~np.isnan(time[:, required])
     with np.errstate(invalid="ignore"):
         level = best_level(lambda k: time[:, k - 1] <= t_max[:, k - 1])
@@ -201,8 +201,7 @@ def check(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack) 
         # not reached within the horizon: worse than Level 3, the margin at most required - horizon
         margin = t_max[:, required] - HORIZON
         graded(v, simulated & ~reached, grading, level, np.nan, limit, margin, NOT_REACHED, None, "s")
-    v.extra.update(bank_angle=change, max_time=t_max, speed_range=ranges, deflection=deflection)
-    v.extra["speed_graded"] = by_speed
+    v.extra.update(bank_angle=change, max_time=t_max, speed_range=ranges, deflection=deflection, speed_graded=by_speed)
     return v
 
 

@@ -152,3 +152,40 @@ def test_a_swept_file_without_controls_has_no_control_rule_at_its_points(monkeyp
     envelope = report.files[0].conditions[0].envelope
     assert "cs-23-rate-of-roll" not in envelope.rules
     assert all(envelope.points[k].check("cs-23-rate-of-roll") is None for k in range(len(envelope.points)))
+
+
+def test_an_uncertain_conditions_samples_are_rolled_as_the_samples_written_out(tmp_path):
+    """P(pass) of mil-roll-performance over 40 samples of Clp (±30 %) equals the count over the same samples (the
+    run's seeded draws, envelope.sampling.draw_chunk) each written out as a file and checked on its own."""
+    from stabcheck.envelope.grid import apply_point
+    from stabcheck.envelope.sampling import draw_chunk
+    from stabcheck.io.envelope_paths import Context, nominal_values
+
+    rule = CONTROL_RULES["mil-f-8785c"]
+    text = NAVION_CONTROLS.read_text().replace(
+        "    V: 176.0\n",
+        "    V: 176.0\n    uncertainty:\n      samples: 40\n      seed: 3\n      coefficients.Clp: {relative: 0.3}\n",
+    )
+    path = tmp_path / "navion-uncertain-controls.yaml"
+    path.write_text(text)
+    cfg = config.default_config("mil-f-8785c", required_level=2)  # Level 2: 60° in 1.7 s, about the nominal's time
+    grading = {"aircraft_class": "I", "category": "A"}
+    report = stabcheck.check([path], config=cfg, no_config=True, **grading)
+    probability = report.files[0].conditions[0].envelope.points[0].probability[rule]
+    data = yaml.safe_load(text)
+    raw = data["conditions"][0]
+    spec = load_file(path).conditions[0].envelope.envelope.uncertainty
+    nominal = nominal_values(apply_point(raw, (), ()), spec.names, Context("imperial", data["mass"], data["reference"]))
+    drawn, _ = draw_chunk(spec, nominal, spec.seed, 0, spec.samples)
+    passes = 0
+    for k in range(spec.samples):
+        values = [float(drawn[n][k]) for n in spec.names]
+        data["conditions"] = [apply_point(raw, spec.names, values)]
+        one = tmp_path / "sample.yaml"
+        one.write_text(yaml.safe_dump(data, sort_keys=False))
+        alone = stabcheck.check([one], config=cfg, no_config=True, **grading)
+        check = {c.rule: c for c in alone.files[0].conditions[0].checks}[rule]
+        assert check.passed is not None, check.message
+        passes += bool(check.passed)
+    assert 0 < passes < spec.samples  # the samples straddle the limit: the count can tell
+    assert (probability.passes, probability.n) == (passes, spec.samples)

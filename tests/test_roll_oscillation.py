@@ -22,7 +22,6 @@ from scipy.optimize import brentq
 from stabcheck import config, engine
 from stabcheck.io.aircraft_file import load_file
 from stabcheck.rules import REGISTRY
-from stabcheck.rules.mil.aileron_step import NO_CONDITION, STEP_REASONS
 
 ROOT = Path(__file__).resolve().parent.parent
 CONTROLS = ROOT / "tests" / "data" / "reference" / "controls"
@@ -149,13 +148,15 @@ def test_the_shipped_limits_are_the_specification_s():
     assert options[BETA]["min-window"] == 2.0 and options[BETA]["dutch-roll-periods"] == 0.5
 
 
-def test_both_rules_are_opt_in_need_the_category_and_the_controls(tmp_path):
+def test_both_rules_are_in_the_profile_need_the_category_and_the_controls(tmp_path):
     for rule_id in (OSC, BETA):
-        assert rule_id not in config.defaults()["profiles"]["mil-f-8785c"]
+        assert rule_id in config.defaults()["profiles"]["mil-f-8785c"]
         rule = REGISTRY[rule_id]
-        assert rule.graded and rule.needs == ("category",) and type(rule).needs_controls is True
-    checks = _checks(NAVION, tmp_path, text="rules: {}\n")
-    assert OSC not in checks and BETA not in checks and "mil-dutch-roll" in checks
+        assert rule.graded and rule.needs == ("category",) and rule.needs_controls is True
+    checks = _checks(NAVION, tmp_path, text="rules: {}\n")  # the profile as shipped
+    assert OSC in checks and BETA in checks and "mil-dutch-roll" in checks
+    plain = _checks(ROOT / "aircraft" / "navion.yaml", tmp_path, text="rules: {}\n")  # no controls: left out
+    assert OSC not in plain and BETA not in plain and "mil-dutch-roll" in plain
 
 
 @pytest.mark.parametrize("path", REFERENCES, ids=lambda p: p.stem)
@@ -328,8 +329,9 @@ def test_not_evaluated_without_a_usable_aileron(old, new, reason, tmp_path):
         assert reason in checks[rule_id].message
 
 
-def test_a_file_without_controls_and_a_swept_point_are_not_evaluated(tmp_path, run_cli):
-    checks = _checks(ROOT / "aircraft" / "navion.yaml", tmp_path)
+def test_controls_without_an_aileron_and_a_swept_point(tmp_path, run_cli):
+    no_aileron = _variant(tmp_path, ("      aileron: {Cld: -0.134, max: 15}\n", ""))
+    checks = _checks(no_aileron, tmp_path)
     assert all(
         checks[r].passed is None and "no control surface named 'aileron'" in checks[r].message for r in (OSC, BETA)
     )
@@ -353,9 +355,13 @@ def test_a_file_without_controls_and_a_swept_point_are_not_evaluated(tmp_path, r
     condition = json.loads(result.stdout)["files"][0]["conditions"][0]
     points = [{c["rule"]: c for c in point["checks"]} for point in condition["points"]]
     assert len(points) == 2
-    for rule_id in (OSC, BETA):
-        assert all(point[rule_id]["passed"] is None and point[rule_id]["margin"] is None for point in points)
-    assert "swept or generated point" in STEP_REASONS[NO_CONDITION]
+    for speed, point in zip((170, 180), points, strict=True):  # each point as the same condition written out
+        alone = _variant(tmp_path, ("    CL: 0.41\n", ""), ("V: 176.0", f"V: {speed}.0"))
+        checks = _checks(alone, tmp_path)
+        for rule_id in (OSC, BETA):
+            assert point[rule_id]["passed"] is checks[rule_id].passed is not None
+            assert point[rule_id]["value"] == pytest.approx(checks[rule_id].value, rel=1e-9)
+            assert point[rule_id]["margin"] == pytest.approx(checks[rule_id].margin, rel=1e-9)
 
 
 @pytest.mark.parametrize("fmt", ["table", "json", "junit", "html"])

@@ -1,6 +1,6 @@
 """What the MIL-F-8785C rules that step the aileron and read its time histories share (§3.3.2.2 roll-rate
-oscillation, §3.3.2.4 sideslip excursion): the rule class of a rule that needs the condition's control surfaces, and
-the rows that can be stepped, with the not-evaluated cases of rules.mil.roll_performance.
+oscillation, §3.3.2.4 sideslip excursion): the rows that can be stepped, with the not-evaluated cases of
+rules.mil.roll_performance.
 
 The step is roll_performance's: the surface named ``aileron`` to the smaller of its two ``max`` limits (the stand-in
 for the force-defined deflection of §3.3.4.3), from wings-level trim, the rudder and elevator fixed
@@ -11,19 +11,19 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, ClassVar
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from stabcheck.physics.roll_response import StepResponse, step_deflection, surface
-from stabcheck.rules.base import NOT_EVALUATED, Rule, Verdicts
+from stabcheck.rules.base import NOT_EVALUATED, Verdicts
 from stabcheck.rules.mil.roll_performance import AILERON, NO_AILERON, NO_CONDITION, NO_MAX, NO_ROLLING, REASONS
 
 if TYPE_CHECKING:
     from stabcheck.model import Control, FlightCondition
     from stabcheck.rules.inputs import RuleInputs
 
-NO_ROLL_MOMENT = 7  # the aileron gives no roll acceleration (the case after roll_performance's)
+NO_ROLL_MOMENT = max(REASONS) + 1  # the aileron gives no roll acceleration (the case after roll_performance's)
 STEP_REASONS = {
     **REASONS,
     NO_ROLL_MOMENT: f"not evaluated: the {AILERON!r} surface gives no roll acceleration (B's roll-rate row is 0)",
@@ -39,14 +39,6 @@ class Stepped:
     control: Control
     deflection: float
     response: StepResponse
-
-
-class ControlRule(Rule):
-    """A Rule that simulates a control input, so needs the condition's control surfaces (a condition without a
-    ``controls`` block has none to step)."""
-
-    __slots__ = ()
-    needs_controls: ClassVar[bool] = True
 
 
 def aileron_steps(inputs: RuleInputs, v: Verdicts, ok: np.ndarray) -> Iterator[Stepped]:

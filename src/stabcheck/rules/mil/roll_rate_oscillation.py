@@ -32,8 +32,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from stabcheck.physics.roll_response import HORIZON, P_ROW, time_to_bank
-from stabcheck.rules.base import ABSENT, NOT_EVALUATED, Verdicts
-from stabcheck.rules.mil.aileron_step import STEP_REASONS, ControlRule, aileron_steps
+from stabcheck.rules.base import ABSENT, NOT_EVALUATED, Rule, Verdicts
+from stabcheck.rules.mil.aileron_step import STEP_REASONS, aileron_steps
 from stabcheck.rules.mil.levels import GradingStack, best_level, fmt, graded, graded_message, limits, per_category
 from stabcheck.rules.mil.roll_performance import AILERON
 from stabcheck.vocabulary import MOTIONS
@@ -47,7 +47,7 @@ if TYPE_CHECKING:
 JUDGED, NO_PEAK, NO_MINIMUM, NO_LIMIT = 10, 11, 12, 13
 
 
-def check(inputs: RuleInputs, rule: ControlRule, options: dict, grading: GradingStack) -> Verdicts:
+def check(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack) -> Verdicts:
     n = inputs.n
     v = Verdicts.empty(rule, n)
     lateral = inputs.motion[MOTIONS[1]]
@@ -120,7 +120,7 @@ def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading:
     return graded_message(int(v.level[i]), grading, measured, band, f"Cat. {grading.category}")
 
 
-RULE = ControlRule(
+RULE = Rule(
     "mil-roll-rate-oscillation",
     None,
     "-",
@@ -130,4 +130,5 @@ RULE = ControlRule(
     message,
     graded=True,
     needs=("category",),
+    needs_controls=True,
 )

@@ -35,8 +35,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from stabcheck.physics.roll_response import V_ROW
-from stabcheck.rules.base import ABSENT, NOT_EVALUATED, Verdicts
-from stabcheck.rules.mil.aileron_step import STEP_REASONS, ControlRule, aileron_steps
+from stabcheck.rules.base import ABSENT, NOT_EVALUATED, Rule, Verdicts
+from stabcheck.rules.mil.aileron_step import STEP_REASONS, aileron_steps
 from stabcheck.rules.mil.levels import GradingStack, best_level, fmt, graded, graded_message, limits, per_category
 from stabcheck.rules.mil.roll_performance import AILERON
 from stabcheck.vocabulary import DUTCH_ROLL, MOTIONS
@@ -60,7 +60,7 @@ def excursions(response: StepResponse, window: float) -> tuple[float, float]:
     return float(max(signed.max(), 0.0)), float(max(-signed.min(), 0.0))
 
 
-def check(inputs: RuleInputs, rule: ControlRule, options: dict, grading: GradingStack) -> Verdicts:
+def check(inputs: RuleInputs, rule: Rule, options: dict, grading: GradingStack) -> Verdicts:
     n = inputs.n
     v = Verdicts.empty(rule, n)
     lateral = inputs.motion[MOTIONS[1]]
@@ -135,7 +135,7 @@ def message(v: Verdicts, i: int, analysis: AnalysisView, options: dict, grading:
     return graded_message(int(v.level[i]), grading, measured, band, f"Cat. {grading.category}")
 
 
-RULE = ControlRule(
+RULE = Rule(
     "mil-sideslip-excursion",
     None,
     "deg",
@@ -145,4 +145,5 @@ RULE = ControlRule(
     message,
     graded=True,
     needs=("category",),
+    needs_controls=True,
 )

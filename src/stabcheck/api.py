@@ -21,6 +21,7 @@ from dataclasses import replace
 from os import PathLike
 
 from stabcheck import engine
+from stabcheck.batch import DaskPool
 from stabcheck.config import Config, Configurations, load_config
 from stabcheck.engine import Report
 from stabcheck.io.aircraft_file import load_file, load_mapping, load_text
@@ -67,7 +68,7 @@ def check(
     worst_case: bool = False,
     min_probability: float = 0.95,
     progress=None,
-    jobs: int = 1,
+    jobs: int | DaskPool = 1,
     no_config: bool = False,
     strict: bool = False,
 ) -> Report:
@@ -82,9 +83,9 @@ def check(
     §5): ``worst_case`` searches the uncertainty box per rule (--worst-case); a rule whose P(pass) at
     a grid point is below ``min_probability`` fails (--min-probability); ``progress``
     (envelope.run.Progress) is told of the work done; ``jobs`` processes share the conditions' chunks (0:
-    every core; the command's --jobs); ``strict``: a warning (plausibility, signs) fails the gate, exit code
-    1 (--strict). Raises config.ConfigError for a configuration that
-    cannot be used, ValueError for a ``min_probability`` outside [0, 1].
+    every core; the command's --jobs), or a batch.DaskPool sends them to its Dask cluster (--dask); ``strict``: a
+    warning (plausibility, signs) fails the gate, exit code 1 (--strict). Raises config.ConfigError for a
+    configuration that cannot be used, ValueError for a ``min_probability`` outside [0, 1].
     """
     from stabcheck.envelope.options import EnvelopeOptions
 

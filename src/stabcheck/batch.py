@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Iterable, Iterator, Sized
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -184,49 +185,194 @@ def _workers(jobs: int, tasks: int | None = None) -> int:
     return max(min(wanted, cpus_available(), wanted if tasks is None else tasks), 1)
 
 
-def _ordered(function, tasks: Iterable[tuple], jobs: int, count: int | None = None) -> Iterator:
-    """function(*task) for each task, in order; ``jobs`` > 1 runs them in up to that many processes (at most
-    the CPUs available and the ``count`` of tasks), at most two tasks per process in flight (so the inputs
-    waiting for a worker do not grow with N). A worker that cannot start or dies raises WorkerError."""
+class LocalPool:
+    """``workers`` processes of this machine (concurrent.futures.ProcessPoolExecutor) for ``--jobs N``."""
+
+    def __init__(self, jobs: int, workers: int):
+        from concurrent.futures import ProcessPoolExecutor
+
+        self.jobs, self.window = jobs, 2 * workers
+        try:
+            self.executor = ProcessPoolExecutor(max_workers=workers)
+        except OSError as exc:
+            raise WorkerError(
+                f"the worker processes of --jobs {jobs} could not start: {exc}; run with --jobs 1"
+            ) from exc
+
+    def submit(self, function, task: tuple):
+        """executor.submit(function, *task); a worker that cannot be started (fork or spawn failed) is a
+        WorkerError."""
+        try:
+            return self.executor.submit(function, *task)
+        except OSError as exc:
+            raise WorkerError(
+                f"a worker process of --jobs {self.jobs} could not start: {exc}; run with --jobs 1"
+            ) from exc
+
+    def result(self, future):
+        from concurrent.futures.process import BrokenProcessPool
+
+        try:
+            return future.result()
+        except BrokenProcessPool as exc:
+            raise WorkerError(
+                f"a worker process of --jobs {self.jobs} died before its chunk was done (killed by a signal, or out "
+                f"of memory): {exc}; run again with fewer jobs"
+            ) from exc
+
+    def close(self) -> None:
+        self.executor.shutdown(cancel_futures=True)
+
+
+DASK_CONNECT_SECONDS = 5  # how long --dask waits for its scheduler before the run fails (exit 2)
+DASK_NO_WORKER_SECONDS = 60  # how long a chunk waits on a cluster without any worker before the run fails
+DASK_INSTALL = "pip install 'stabcheck[dask]'"
+
+
+class ClusterError(Exception):
+    """--dask cannot be used: dask.distributed is not installed, or its scheduler cannot be reached (exit 2)."""
+
+
+class DaskPool:
+    """The workers of a Dask cluster (a dask.distributed.Client of the scheduler at ``address``) for ``--dask``.
+
+    Its chunk functions and their tasks are the ones ``--jobs`` runs, pickled to the workers (which need the
+    same stabcheck installed). A task whose worker dies is run again by the scheduler on another worker (the
+    same chunk, the same seeded stream: the same result); a task that keeps killing its workers (the scheduler's
+    ``allowed-failures``), a scheduler lost, or a cluster left without any worker for DASK_NO_WORKER_SECONDS
+    is a WorkerError."""
+
+    def __init__(self, client, address: str):
+        self.client, self.address = client, address
+        self.window = 2 * max(sum(client.nthreads().values()), 1)
+
+    @classmethod
+    def connect(cls, address: str, timeout: float | None = None) -> DaskPool:
+        """The cluster whose scheduler is at ``address`` (e.g. tcp://10.0.0.5:8786); ClusterError when
+        dask.distributed is not installed, ``address`` is not HOST:PORT (with or without a scheme such as tcp://)
+        or the scheduler does not answer within ``timeout`` seconds (default DASK_CONNECT_SECONDS)."""
+        try:
+            from distributed import Client
+            from distributed.comm import parse_address, parse_host_port
+        except ImportError as exc:
+            raise ClusterError(f"--dask needs dask.distributed: install it with {DASK_INSTALL}") from exc
+        try:
+            scheme, location = parse_address(address)
+            host, _ = parse_host_port(location)
+            if not host or scheme not in ("tcp", "tls", "ws", "wss", "ucx"):
+                raise ValueError(f"{scheme}:// is not a scheme of a Dask scheduler" if host else "no host")
+        except (ValueError, TypeError) as exc:
+            raise ClusterError(
+                f"--dask {address}: not the address of a Dask scheduler ({exc}); expected HOST:PORT or "
+                "tcp://HOST:PORT, e.g. tcp://10.0.0.5:8786"
+            ) from None
+        try:
+            client = Client(address, timeout=DASK_CONNECT_SECONDS if timeout is None else timeout, set_as_default=False)
+        except (OSError, ValueError, TypeError) as exc:
+            reason = " ".join(str(exc).split())[:300] or type(exc).__name__
+            raise ClusterError(
+                f"--dask {address}: cannot reach the Dask scheduler: {reason}; start one with dask scheduler "
+                "(and its workers with dask worker ADDRESS)"
+            ) from None
+        return cls(client, address)
+
+    def submit(self, function, task: tuple):
+        return self.client.submit(function, *task, pure=False)
+
+    def result(self, future):
+        from concurrent.futures import CancelledError
+
+        from distributed.comm.core import CommClosedError
+        from distributed.scheduler import KilledWorker
+
+        waited = 0.0
+        while True:
+            try:
+                return future.result(timeout=5)
+            except TimeoutError:
+                waited = waited + 5 if not self._workers() else 0.0
+                if waited >= DASK_NO_WORKER_SECONDS:
+                    raise WorkerError(
+                        f"the Dask cluster at {self.address} has had no worker for {DASK_NO_WORKER_SECONDS} s; "
+                        "start workers (dask worker ADDRESS) and run again"
+                    ) from None
+            except KilledWorker as exc:
+                raise WorkerError(
+                    f"a worker of the Dask cluster at {self.address} died before its chunk was done, on every worker "
+                    f"the chunk was given to (killed by a signal, or out of memory): {exc}"
+                ) from exc
+            except (CancelledError, CommClosedError) as exc:
+                raise WorkerError(
+                    f"the Dask cluster at {self.address} lost a chunk before it was done (the scheduler was lost, "
+                    f"or the chunk was cancelled): {type(exc).__name__}: {exc}"
+                ) from exc
+
+    def _workers(self) -> int:
+        try:
+            return len(self.client.nthreads())
+        except Exception:  # a client that lost its scheduler cannot say: as a cluster without workers
+            return 0
+
+    def close(self) -> None:
+        self.client.close()
+
+
+Pool = LocalPool | DaskPool
+
+
+@contextmanager
+def pool(jobs, count: int | None = None) -> Iterator[Pool | None]:
+    """Where ``count`` tasks run: None (in this process) for ``jobs`` 1 or a single task, a LocalPool of
+    _workers(jobs, count) processes (closed at the end), or ``jobs`` itself when it is a DaskPool (the
+    caller's cluster, left open)."""
+    if isinstance(jobs, DaskPool):
+        yield jobs
+        return
     workers = _workers(jobs, count)
     if workers == 1:
+        yield None
+        return
+    local = LocalPool(jobs, workers)
+    try:
+        yield local
+    finally:
+        local.close()
+
+
+def ordered(function, tasks: Iterable[tuple], executor: Pool | None) -> Iterator:
+    """function(*task) for each task, in order: in this process when ``executor`` is None, else submitted to it
+    (a LocalPool or a DaskPool: the same chunk function and tasks either way) with at most its ``window`` tasks
+    in flight (so the inputs waiting for a worker do not grow with N), results yielded in order as they arrive.
+    A worker that cannot start or dies raises WorkerError."""
+    if executor is None:
         for task in tasks:
             yield function(*task)
         return
     from collections import deque
-    from concurrent.futures import ProcessPoolExecutor
-    from concurrent.futures.process import BrokenProcessPool
 
-    try:
-        pool = ProcessPoolExecutor(max_workers=workers)
-    except OSError as exc:
-        raise WorkerError(f"the worker processes of --jobs {jobs} could not start: {exc}; run with --jobs 1") from exc
-    with pool:
-        pending: deque = deque()
-        try:
-            for task in tasks:
-                pending.append(_submit(pool, function, task, jobs))
-                if len(pending) >= 2 * workers:
-                    yield pending.popleft().result()
-            while pending:
-                yield pending.popleft().result()
-        except BrokenProcessPool as exc:
-            raise WorkerError(
-                f"a worker process of --jobs {jobs} died before its chunk was done (killed by a signal, or out "
-                f"of memory): {exc}; run again with fewer jobs"
-            ) from exc
+    pending: deque = deque()
+    for task in tasks:
+        pending.append(executor.submit(function, task))
+        if len(pending) >= executor.window:
+            yield executor.result(pending.popleft())
+    while pending:
+        yield executor.result(pending.popleft())
 
 
-def _submit(pool, function, task: tuple, jobs: int):
-    """pool.submit(function, *task); a worker that cannot be started (fork or spawn failed) is a WorkerError."""
-    try:
-        return pool.submit(function, *task)
-    except OSError as exc:
-        raise WorkerError(f"a worker process of --jobs {jobs} could not start: {exc}; run with --jobs 1") from exc
+def _ordered(function, tasks: Iterable[tuple], jobs, count: int | None = None) -> Iterator:
+    """ordered() in a pool(jobs, count): ``jobs`` > 1 runs the tasks in up to that many processes (at most the
+    CPUs available and the ``count`` of tasks); a DaskPool sends them to its cluster."""
+    with pool(jobs, count) as executor:
+        yield from ordered(function, tasks, executor)
 
 
 def check_chunks(
-    stack: ConditionStack, config: Config, grading=None, chunk: int = CHUNK, jobs: int = 1, keep_vectors: bool = True
+    stack: ConditionStack,
+    config: Config,
+    grading=None,
+    chunk: int = CHUNK,
+    jobs: int | DaskPool = 1,
+    keep_vectors: bool = True,
 ) -> Iterator[CheckedChunk]:
     """Every chunk of ``stack``, analysed and checked, in order."""
     grades = _grading_stack(grading, stack.n, config)
@@ -236,7 +382,7 @@ def check_chunks(
 
 
 def check_conditions(
-    conditions, config: Config | None = None, grading=None, chunk: int = CHUNK, jobs: int = 1
+    conditions, config: Config | None = None, grading=None, chunk: int = CHUNK, jobs: int | DaskPool = 1
 ) -> list[ConditionResult]:
     """Analyse and check model.FlightCondition objects as stacks; one ConditionResult view per condition, in
     order (``failure`` set on a row whose equations cannot be solved or overflow; it affects no other row)."""
@@ -310,7 +456,7 @@ def _arrays_of_chunk(stack: ConditionStack, config: Config, grading: GradingStac
 
 
 def evaluate_chunks(
-    stacks: Iterable[ConditionStack], config: Config | None = None, grading=None, jobs: int = 1
+    stacks: Iterable[ConditionStack], config: Config | None = None, grading=None, jobs: int | DaskPool = 1
 ) -> Iterator[StackResult]:
     """One StackResult per given stack (chunk), in order; ``grading``: a Grading (or None) for every row."""
     config = config or default_config()
@@ -320,7 +466,7 @@ def evaluate_chunks(
 
 
 def evaluate_stack(
-    stack: ConditionStack, config: Config | None = None, grading=None, chunk: int = CHUNK, jobs: int = 1
+    stack: ConditionStack, config: Config | None = None, grading=None, chunk: int = CHUNK, jobs: int | DaskPool = 1
 ) -> StackResult:
     """Arrays only (see the module docstring): every rule's verdicts and every mode's characteristics."""
     config = config or default_config()

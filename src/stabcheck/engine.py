@@ -3,7 +3,7 @@
 One bad file never stops the others: its InputError (or an internal error met while checking it) is
 kept in its FileResult.
 
-The conditions of a file are checked by batch.py (stacks cut into chunks, ``jobs`` processes); its
+The conditions of a file are checked by batch.py (stacks cut into chunks, ``jobs`` processes or a Dask cluster); its
 batch API (``check_conditions``, ``check_chunks``, ``evaluate_stack``, ``evaluate_chunks``,
 ``ConditionResult``, ``StackResult``, ``CheckedChunk``, ``CHARACTERISTICS``) is importable from here too.
 """
@@ -16,6 +16,7 @@ from stabcheck.batch import (
     CHARACTERISTICS,
     CheckedChunk,
     ConditionResult,
+    DaskPool,
     StackResult,
     check_chunks,
     check_conditions,
@@ -90,13 +91,14 @@ def check_file(
     category: str | None = None,
     envelope_options=None,
     aircraft: Aircraft | None = None,
-    jobs: int = 1,
+    jobs: int | DaskPool = 1,
     chunk: int = CHUNK,
 ) -> FileResult:
     """Load, analyse and check one file. ``config`` (default: ``profile``'s shipped rules) says what runs;
     ``aircraft_class`` and ``category`` override the file's (command-line --class and --category);
     ``envelope_options`` (envelope.run.EnvelopeOptions) how swept and uncertain conditions are evaluated;
-    ``aircraft`` the file already loaded; ``jobs`` processes share its chunks of ``chunk`` conditions."""
+    ``aircraft`` the file already loaded; ``jobs`` processes share its chunks of ``chunk`` conditions and its
+    envelopes' chunks (a batch.DaskPool: the workers of a Dask cluster, --dask)."""
     config = config or default_config(profile)
     name = STDIN_NAME if path == STDIN else path
     applied = config_files(config)
@@ -120,7 +122,7 @@ def check_file(
         if condition.envelope is not None:
             from stabcheck.envelope.run import evaluate_envelope
 
-            result.envelope = evaluate_envelope(name, condition, config, grading, envelope_options)
+            result.envelope = evaluate_envelope(name, condition, config, grading, envelope_options, jobs)
     return FileResult(name, aircraft, tuple(results), config_files=applied)
 
 
@@ -184,7 +186,7 @@ def check_paths(
     aircraft_class: str | None = None,
     category: str | None = None,
     envelope_options=None,
-    jobs: int = 1,
+    jobs: int | DaskPool = 1,
 ) -> list[FileResult]:
     """Every file of ``paths`` (walked by io.walk.expand_paths with the configuration's excludes), checked."""
     walk = expand_paths(paths, config.exclude if config else ())
@@ -198,7 +200,7 @@ def check_walk(
     aircraft_class: str | None = None,
     category: str | None = None,
     envelope_options=None,
-    jobs: int = 1,
+    jobs: int | DaskPool = 1,
     configs=None,
 ) -> Report:
     """Check every file of a walk, each under its own guard: an internal error in one file is kept in its

@@ -140,6 +140,14 @@ def _print_schema(ctx: click.Context, _param, value) -> None:
     show_default=True,
     help="Processes that share the conditions' chunks (0: every core).",
 )
+@click.option(
+    "--dask",
+    "dask_address",
+    metavar="ADDRESS",
+    default=None,
+    help="Send the chunks to the Dask cluster whose scheduler is at ADDRESS (e.g. tcp://10.0.0.5:8786) instead "
+    "of --jobs processes; needs pip install 'stabcheck[dask]'.",
+)
 @click.option("--debug", is_flag=True, help="Show the traceback of an internal error.")
 @click.option(
     "--schema",
@@ -168,6 +176,7 @@ def check_command(
     transfer,
     all_points,
     jobs,
+    dask_address,
     debug,
 ) -> None:
     """Check aircraft files (YAML, format 1) against handling-qualities rules.
@@ -176,6 +185,11 @@ def check_command(
     *.yaml and *.yml files; - reads one file from standard input.
     """
     exclusive_config(config_file, no_config)
+    if dask_address is not None and click.get_current_context().get_parameter_source("jobs") not in (
+        None,
+        click.core.ParameterSource.DEFAULT,
+    ):
+        raise click.UsageError("--dask and --jobs cannot be given together: the cluster's workers run the chunks")
     guarded(
         debug,
         lambda: run_check(
@@ -197,6 +211,7 @@ def check_command(
             strict,
             transfer,
             all_points,
+            dask_address,
         ),
     )
 
@@ -240,6 +255,7 @@ def run_check(
     strict=False,
     transfer=False,
     all_points=False,
+    dask_address=None,
 ) -> int:
     from stabcheck.api import check
     from stabcheck.config import ConfigError, Configurations
@@ -249,6 +265,15 @@ def run_check(
 
     if output_format in BINARY_FORMATS and not _can_write_binary(output_format, output):
         return EXIT_USAGE
+    cluster = None
+    if dask_address is not None:  # the cluster is reached (or not) before anything is read
+        from stabcheck.batch import ClusterError, DaskPool
+
+        try:
+            cluster = DaskPool.connect(dask_address)
+        except ClusterError as exc:
+            echo(f"stabcheck: {printable(str(exc))}", err=True)
+            return EXIT_USAGE
 
     configurations = Configurations(config_file, no_config, profile, required_level)
     try:  # each file's configuration is read and validated before any aircraft is analysed
@@ -261,12 +286,15 @@ def run_check(
             worst_case=worst_case,
             min_probability=min_probability,
             progress=ProgressBar(sys.stderr),
-            jobs=jobs,
+            jobs=cluster or jobs,
             strict=strict,
         )
     except ConfigError as exc:
         echo(f"stabcheck: configuration error:\n{exc}", err=True)
         return EXIT_USAGE
+    finally:  # every chunk has come back: the report needs no worker
+        if cluster is not None:
+            cluster.close()
     seen = set()
     for config in configurations.applied():  # once for each profile and rule set the files were judged under
         if (config.profile, tuple(config.rules)) not in seen:

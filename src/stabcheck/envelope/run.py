@@ -56,33 +56,31 @@ SEARCH_ITERATIONS = 30  # differential-evolution generations
 SEARCH_POPULATION = 10  # members per parameter
 
 
-def evaluate_envelope(filename: str, condition, config, grading, options: EnvelopeOptions | None = None):
+def evaluate_envelope(filename: str, condition, config, grading, options: EnvelopeOptions | None = None, jobs=1):
     """Every grid point of ``condition`` (a FlightCondition with ``envelope``), with its Monte Carlo and worst
-    case when the condition is uncertain: an EnvelopeResult."""
+    case when the condition is uncertain: an EnvelopeResult. ``jobs``: the processes (batch.pool: 1 this one,
+    0 every core) or the batch.DaskPool that run the chunks: the grid's chunks of a sweep, the samples' chunks
+    of each grid point's Monte Carlo; the results are the same whichever runs them."""
     options = options or EnvelopeOptions()
     source = condition.envelope
     sweep, uncertainty = source.envelope.sweep, source.envelope.uncertainty
     swept = sweep.names if sweep else ()
     size = sweep.size if sweep else 1
+    tasks = -(-size // CHUNK) if uncertainty is None else size * -(-uncertainty.samples // CHUNK)
     parts: list = []
     clock = _SearchClock()
-    for start in range(0, size, CHUNK):
-        rows = grid_chunk(sweep, start, CHUNK) if sweep else np.zeros((1, 0))
-        columns = _grid_columns(condition, swept, rows, config, grading, options)
+    quiet = dataclasses.replace(options, progress=None)  # what a chunk function is given (the progress stays here)
+    with batch.pool(jobs, tasks) as executor:
         if uncertainty is None:
-            parts.append(columns)
-            continue
-        records = []
-        for i, row in enumerate(rows):
-            point = columns.point(i)
-            records.append(
-                point
-                if point.problem is not None
-                else _uncertain(condition, row, point, config, grading, options, clock)
-            )
-            if options.worst_case:
-                clock.tell(options.progress, size - start - i - 1)
-        parts.append(PointList(records))
+            grid = ((condition, swept, start, CHUNK, config, grading, quiet) for start in range(0, size, CHUNK))
+            for columns in batch.ordered(_grid_chunk, grid, executor):
+                _advance(options.progress, len(columns))
+                parts.append(columns)
+        else:
+            for start in range(0, size, CHUNK):
+                rows = grid_chunk(sweep, start, CHUNK) if sweep else np.zeros((1, 0))
+                left = size - start  # grid points left, this chunk's included
+                parts.append(_uncertain_chunk(condition, swept, rows, config, grading, options, executor, clock, left))
     parameters = uncertainty.names if uncertainty else ()
     return EnvelopeResult(
         tuple((a.path, a.values) for a in sweep.axes) if sweep else (),
@@ -95,6 +93,33 @@ def evaluate_envelope(filename: str, condition, config, grading, options: Envelo
         options.worst_case,
         _off_grid(source, sweep),
     )
+
+
+def _uncertain_chunk(condition, swept, rows, config, grading, options, executor, clock, left: int) -> PointList:
+    """The grid points ``rows`` (checked in this process) and each one's Monte Carlo, whose chunks of samples
+    run in ``executor`` (batch.ordered over _sample_chunk, every point's in one stream), then its search;
+    ``left``: the grid points left in the run, these included (the search's estimated time left)."""
+    columns = _grid_columns(condition, swept, rows, config, grading, dataclasses.replace(options, progress=None))
+    _advance(options.progress, len(rows))
+    points = [columns.point(i) for i in range(len(rows))]
+    plans = [
+        None if point.problem is not None else _plan(condition, row, point)
+        for row, point in zip(rows, points, strict=True)
+    ]
+    samples = batch.ordered(_sample_chunk, _sample_tasks(condition, plans, config, grading), executor)
+    records = []
+    for i, (point, plan) in enumerate(zip(points, plans, strict=True)):
+        records.append(
+            point if plan is None else _uncertain(condition, plan, point, samples, config, grading, options, clock)
+        )
+        if options.worst_case:
+            clock.tell(options.progress, left - i - 1)
+    return PointList(records)
+
+
+def _advance(progress, count: int) -> None:
+    if progress is not None:
+        progress.advance(count)
 
 
 def _off_grid(source, sweep) -> dict | None:
@@ -129,16 +154,21 @@ class _SearchClock:
             remaining(seconds_left(self.evaluations, self.seconds / self.evaluations, points_left))
 
 
+def _grid_chunk(condition, names, start: int, count: int, config, grading, options: EnvelopeOptions):
+    """The ``count`` grid points from ``start`` (fewer at the end): the chunk function of a sweep, in this process
+    or a worker (batch.ordered; ``options`` without its progress, which the caller tells)."""
+    rows = grid_chunk(condition.envelope.envelope.sweep, start, count)
+    return _grid_columns(condition, names, rows, config, grading, options)
+
+
 def _grid_columns(condition, names, rows, config, grading, options: EnvelopeOptions) -> GridColumns:
     """The grid points ``rows`` (at the paths ``names``) as envelope.columns.GridColumns: built as one stack
-    (envelope.points) and checked by engine.check_chunks in one chunk."""
+    (envelope.points) and checked by batch.check_chunks in one chunk."""
     built = build_points(condition, names, rows)
     index = np.flatnonzero(built.valid)
     checked = None
     if len(index):
         (checked,) = batch.check_chunks(built.stack, config, grading, chunk=len(index))
-    if options.progress is not None:
-        options.progress.advance(len(rows))
     return GridColumns(condition.name, names, rows, built.problems, checked, index, options.min_probability)
 
 
@@ -162,8 +192,7 @@ def _stack_arrays(condition, names, rows, config, grading, rules, progress):
         every = [c["passed"] != 0 for c in result.checks.values()]
         all_pass[index] = np.all(np.stack(every), axis=0) if every else True
     all_pass &= ~bad
-    if progress is not None:
-        progress.advance(r)
+    _advance(progress, r)
     return bad, passed, margin, all_pass
 
 
@@ -176,38 +205,102 @@ def _margin_arrays(bad, passed, margin) -> np.ndarray:
     return out
 
 
-def _uncertain(condition, row, point: PointResult, config, grading, options, clock=None) -> PointResult:
-    """Monte Carlo at one grid point in chunks (counts and the KEEP worst samples per rule), then the search."""
+@dataclasses.dataclass(frozen=True)
+class _Plan:
+    """The Monte Carlo of one grid point: ``row`` its swept values, ``names`` the swept then the uncertain paths,
+    ``nominal`` the uncertain parameters' values there, ``rules`` rule -> its column in the point's checks,
+    ``counted`` the same with the safety check (counted at every sample, also when the point does not report it)."""
+
+    row: np.ndarray
+    names: tuple
+    nominal: dict
+    rules: dict
+    counted: dict
+
+
+def _plan(condition, row, point: PointResult) -> _Plan:
     source = condition.envelope
     sweep, spec = source.envelope.sweep, source.envelope.uncertainty
     swept = sweep.names if sweep else ()
-    names = (*swept, *spec.names)
     at_point = apply_point(source.mapping, swept, row)
     nominal = nominal_values(at_point, spec.names, Context(source.units, source.mass, source.reference))
     rules = {c.rule: j for j, c in enumerate(point.checks)}
-    # the safety check is counted at every sample, also when the nominal point does not report it
     counted = {**rules, safety.RULE.id: rules.get(safety.RULE.id, len(rules))}
+    return _Plan(row, (*swept, *spec.names), nominal, rules, counted)
+
+
+def _sample_tasks(condition, plans, config, grading):
+    """The Monte Carlo chunks of every grid point with a plan, in order: the tasks of _sample_chunk."""
+    samples = condition.envelope.envelope.uncertainty.samples
+    for plan in plans:
+        if plan is not None:
+            for start in range(0, samples, CHUNK):
+                yield (condition, plan, start, min(CHUNK, samples - start), config, grading)
+
+
+@dataclasses.dataclass(frozen=True)
+class _Samples:
+    """What one chunk of samples adds to its grid point's Monte Carlo: ``count`` samples, ``redraws``, the least
+    and greatest value drawn per parameter, per counted rule ``evaluated`` and ``passes``, ``all_pass``, and the
+    chunk's KEEP worst samples per rule (``keep_m`` their margins, ``keep_x`` their values, in sample order)."""
+
+    count: int
+    redraws: int
+    least: np.ndarray
+    greatest: np.ndarray
+    evaluated: np.ndarray
+    passes: np.ndarray
+    all_pass: int
+    keep_m: np.ndarray
+    keep_x: np.ndarray
+
+
+def _sample_chunk(condition, plan: _Plan, start: int, count: int, config, grading) -> _Samples:
+    """Samples ``start`` to ``start + count`` of a grid point's Monte Carlo (their own seeded stream,
+    envelope.sampling.draw_chunk), evaluated as arrays: the chunk function of a Monte Carlo, in this process or
+    a worker (batch.ordered)."""
+    spec = condition.envelope.envelope.uncertainty
+    drawn, redraws = draw_chunk(spec, plan.nominal, spec.seed, start, count)
+    x = np.column_stack([drawn[n] for n in spec.names])
+    rows = np.column_stack([np.broadcast_to(plan.row, (len(x), len(plan.row))), x])
+    bad, passed, margin, ok = _stack_arrays(condition, plan.names, rows, config, grading, plan.counted, None)
+    good = ~bad[:, None]
+    margins = _margin_arrays(bad, passed, margin)
+    keep = np.unique(np.argsort(margins, axis=0, kind="stable")[:KEEP].ravel())
+    return _Samples(
+        len(x),
+        redraws,
+        x.min(axis=0, initial=np.inf),
+        x.max(axis=0, initial=-np.inf),
+        int(bad.sum()) + np.count_nonzero(good & (passed != -1), axis=0),
+        np.count_nonzero(good & (passed == 1), axis=0),
+        int(ok.sum()),
+        margins[keep],
+        x[keep],
+    )
+
+
+def _uncertain(condition, plan: _Plan, point: PointResult, samples, config, grading, options, clock) -> PointResult:
+    """Monte Carlo at one grid point: its chunks' _Samples, taken in order from ``samples`` (batch.ordered over
+    _sample_chunk), reduced to counts and the KEEP worst samples per rule; then the search (in this process)."""
+    spec = condition.envelope.envelope.uncertainty
+    counted, rules = plan.counted, plan.rules
     passes, evaluated = np.zeros(len(counted), np.int64), np.zeros(len(counted), np.int64)
     all_pass = redrawn = 0
     keep_m, keep_x = np.empty((0, len(counted))), np.empty((0, len(spec.names)))
     least, greatest = np.full(len(spec.names), np.inf), np.full(len(spec.names), -np.inf)  # the values drawn
-    for start in range(0, spec.samples, CHUNK):
-        drawn, redraws = draw_chunk(spec, nominal, spec.seed, start, min(CHUNK, spec.samples - start))
-        x = np.column_stack([drawn[n] for n in spec.names])
-        least, greatest = (
-            np.minimum(least, x.min(axis=0, initial=np.inf)),
-            np.maximum(greatest, x.max(axis=0, initial=-np.inf)),
-        )
-        rows = np.column_stack([np.broadcast_to(row, (len(x), len(row))), x])
-        redrawn += redraws
-        bad, passed, margin, ok = _stack_arrays(condition, names, rows, config, grading, counted, options.progress)
-        good = ~bad[:, None]
-        evaluated += int(bad.sum()) + np.count_nonzero(good & (passed != -1), axis=0)
-        passes += np.count_nonzero(good & (passed == 1), axis=0)
-        all_pass += int(ok.sum())
-        keep_m, keep_x = np.vstack([keep_m, _margin_arrays(bad, passed, margin)]), np.vstack([keep_x, x])
+    for _ in range(0, spec.samples, CHUNK):
+        part = next(samples)
+        least, greatest = np.minimum(least, part.least), np.maximum(greatest, part.greatest)
+        redrawn += part.redraws
+        evaluated += part.evaluated
+        passes += part.passes
+        all_pass += part.all_pass
+        # the KEEP worst per rule of (the kept, the chunk's KEEP worst) are those of (the kept, the whole chunk)
+        keep_m, keep_x = np.vstack([keep_m, part.keep_m]), np.vstack([keep_x, part.keep_x])
         keep = np.unique(np.argsort(keep_m, axis=0, kind="stable")[:KEEP].ravel())
         keep_m, keep_x = keep_m[keep], keep_x[keep]
+        _advance(options.progress, part.count)
     probability = {
         rule: Probability(int(passes[j]), int(evaluated[j]))
         for rule, j in counted.items()
@@ -219,10 +312,10 @@ def _uncertain(condition, row, point: PointResult, config, grading, options, clo
         drawn_range = {n: (lo, hi) for n, lo, hi in zip(spec.names, least, greatest, strict=True) if lo <= hi}
         worst = _search(
             condition,
-            names,
-            row,
+            plan.names,
+            plan.row,
             spec,
-            nominal,
+            plan.nominal,
             rules,
             point,
             keep_m,
@@ -231,7 +324,7 @@ def _uncertain(condition, row, point: PointResult, config, grading, options, clo
             config,
             grading,
             options,
-            clock or _SearchClock(),
+            clock,
         )
     return PointResult(
         point.name,

@@ -46,12 +46,12 @@ def _both(run_cli, address, *args) -> tuple:
     return run_cli(*args, "--jobs", "1"), run_cli(*args, "--dask", address)
 
 
-@pytest.mark.parametrize("output_format", ["csv", "json"])
+@pytest.mark.parametrize("output_format", ["csv", "json", "table"])
 def test_a_sweep_on_the_cluster_is_byte_identical_to_jobs_1(run_cli, address, monkeypatch, output_format):
     monkeypatch.setattr(run, "CHUNK", 9)  # 84 grid points in 10 chunks
     local, cluster = _both(run_cli, address, ENVELOPE, "--format", output_format)
     assert local.exit_code == cluster.exit_code == 0, cluster.stderr
-    assert local.stdout_bytes.count(b"\n") > 84  # every grid point was written
+    assert local.stdout_bytes.count(b"\n") > (10 if output_format == "table" else 84)  # every grid point was judged
     assert cluster.stdout_bytes == local.stdout_bytes
 
 

@@ -9,7 +9,8 @@ Runs the command as a subprocess (``stabcheck FILE --format csv``, stdout to /de
 aircraft/navion-uncertain.yaml with ``samples`` raised: once with 1 sample (the start-up), then with --jobs 1,
 then with --dask against a LocalCluster(n_workers=2, threads_per_worker=1, processes=True) started here. Prints
 the machine (nproc, load average), wall and CPU seconds of each run, conditions per second per core (the
-samples over the CPU seconds of the process, or of the two workers as psutil reads them before and after),
+samples over the CPU seconds of the process, or of the two workers as psutil reads them before and after, also
+less what the idle workers spend, measured over IDLE_SECONDS before the run),
 and what 10^9 conditions cost in core-hours at each speed.
 """
 
@@ -27,6 +28,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLE = ROOT / "aircraft" / "navion-uncertain.yaml"
 STABCHECK = [sys.executable, "-m", "stabcheck"]
+IDLE_SECONDS = 10
 
 
 def _file(folder: Path, samples: int) -> Path:
@@ -77,14 +79,20 @@ def main() -> None:
             Client(cluster) as client,
         ):
             _, dask_start = _run(one, "--dask", cluster.scheduler_address)  # and the workers import stabcheck once
+            idle = _worker_cpu(client)
+            time.sleep(IDLE_SECONDS)
             before = _worker_cpu(client)
+            idle = (
+                before - idle
+            ) / IDLE_SECONDS  # CPU seconds a second the two idle workers spend (event loop, heartbeats)
             wall, cpu = _run(big, "--dask", cluster.scheduler_address)
             workers = _worker_cpu(client) - before
-            remote = samples / workers
+            remote, working = samples / workers, samples / max(workers - idle * wall, 1e-9)
             print(
                 f"--dask (2 workers), {samples} samples: {wall:.2f} s wall, {cpu:.2f} s CPU in the command, "
-                f"{workers:.2f} s CPU in the workers; {remote:,.0f} conditions/s per worker core; "
-                f"{samples / wall:,.0f} conditions/s for the cluster (wall)"
+                f"{workers:.2f} s CPU in the workers ({idle:.3f} s/s when idle); {remote:,.0f} conditions/s per "
+                f"worker core ({working:,.0f} less the idle workers' own use); {samples / wall:,.0f} conditions/s "
+                "for the cluster (wall)"
             )
         print(
             f"10^9 conditions: {1e9 / local / 3600:.1f} core-hours at the --jobs 1 speed, "

@@ -2,7 +2,9 @@
 
 The unit of work is a stack of conditions (physics.stack.ConditionStack), cut into chunks
 (``chunk`` conditions, default physics.stack.CHUNK) so memory does not grow with N; ``jobs``
-spreads the chunks over processes (1: in this process; 0: every core), results in order.
+spreads the chunks over processes (1: in this process; 0: every core) or is a DaskPool (the workers of a
+Dask cluster, --dask), results in order: ``ordered(function, tasks, executor)`` is the one dispatch of every
+chunk function (here and in envelope.run), ``pool(jobs, count)`` the executor it is given.
 engine.py (files in, FileResult out) checks each file's conditions here, and re-exports every name.
 
 Batch API, for envelopes, Monte Carlo and maps:

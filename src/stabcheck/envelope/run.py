@@ -10,7 +10,10 @@ same way (its AVL files were read once, by the loader).
 
 Work is chunked: grid points CHUNK at a time; at each grid point the samples CHUNK at a time, keeping
 only counts (passes and evaluations per rule, all-pass, redraws) and the KEEP worst samples per rule,
-so memory does not grow with the number of samples. The worst samples seed the worst-case search
+so memory does not grow with the number of samples. The chunks are tasks of two chunk functions,
+_grid_chunk (a sweep's grid points) and _sample_chunk (a grid point's samples, their own seeded stream),
+dispatched by batch.ordered to this process, --jobs processes or a Dask cluster (--dask) and reduced here
+in order, so the results do not depend on which ran them. The worst samples seed the worst-case search
 (envelope.search.worst_case) of each rule with --worst-case.
 """
 

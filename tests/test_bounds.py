@@ -134,6 +134,38 @@ def test_a_dead_worker_is_exit_3_with_the_reason_through_the_command(monkeypatch
     assert "Traceback" not in result.stderr
 
 
+@pytest.mark.parametrize("output_format", ["csv", "json"])
+def test_an_envelope_spreads_its_chunks_over_jobs_with_the_bytes_of_jobs_1(
+    monkeypatch, run_cli, tmp_path, output_format
+):
+    """A sweep's grid chunks and a Monte Carlo's sample chunks go to the --jobs processes (issue 25 item 5): the
+    reports are those of --jobs 1, byte for byte."""
+    from stabcheck.envelope import run
+
+    text = (ROOT / "aircraft" / "navion-uncertain.yaml").read_text()
+    assert "samples: 10000" in text and "    uncertainty:\n" in text
+    uncertain = tmp_path / "uncertain.yaml"
+    uncertain.write_text(
+        text.replace("samples: 10000", "samples: 300").replace(
+            "    uncertainty:\n", "    sweep:\n      coefficients.Cnp: [-0.0575, -0.03]\n    uncertainty:\n", 1
+        )
+    )
+    monkeypatch.setattr(batch, "cpus_available", lambda: 2)
+    monkeypatch.setattr(run, "CHUNK", 32)  # 84 grid points in 3 chunks; each point's 300 samples in 10
+    submitted = []
+    real = batch.LocalPool.submit
+    monkeypatch.setattr(batch.LocalPool, "submit", lambda self, f, task: submitted.append(f) or real(self, f, task))
+    for path in (ROOT / "aircraft" / "navion-envelope.yaml", uncertain):
+        before = len(submitted)
+        local = run_cli(path, "--format", output_format, "--jobs", "1")
+        assert local.exit_code in (0, 1) and len(submitted) == before, local.stderr  # --jobs 1: no pool
+        with deadline(120):
+            spread = run_cli(path, "--format", output_format, "--jobs", "2")
+        assert spread.exit_code == local.exit_code and spread.stdout_bytes == local.stdout_bytes
+    assert {f.__name__ for f in submitted} == {"_grid_chunk", "_sample_chunk"}
+    assert submitted.count(run._sample_chunk) == 20
+
+
 # --- item 8b: values that overflow are errors at load, naming the key ----------------------------------------------
 
 OVERFLOWS = [

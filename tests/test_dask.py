@@ -41,16 +41,23 @@ def address():
         yield cluster.scheduler_address
 
 
-def _both(run_cli, address, *args) -> tuple:
-    """The run with --jobs 1 and with --dask ADDRESS: both Ran."""
-    return run_cli(*args, "--jobs", "1"), run_cli(*args, "--dask", address)
+def _both(run_cli, address, monkeypatch, *args) -> tuple:
+    """The run with --jobs 1 and with --dask ADDRESS (both Ran), and the names of the chunk functions the second
+    sent to the cluster."""
+    sent: list = []
+    real = batch.DaskPool.submit
+    monkeypatch.setattr(batch.DaskPool, "submit", lambda self, f, task: sent.append(f.__name__) or real(self, f, task))
+    local = run_cli(*args, "--jobs", "1")
+    assert not sent
+    return local, run_cli(*args, "--dask", address), sent
 
 
 @pytest.mark.parametrize("output_format", ["csv", "json", "table"])
 def test_a_sweep_on_the_cluster_is_byte_identical_to_jobs_1(run_cli, address, monkeypatch, output_format):
     monkeypatch.setattr(run, "CHUNK", 9)  # 84 grid points in 10 chunks
-    local, cluster = _both(run_cli, address, ENVELOPE, "--format", output_format)
+    local, cluster, sent = _both(run_cli, address, monkeypatch, ENVELOPE, "--format", output_format)
     assert local.exit_code == cluster.exit_code == 0, cluster.stderr
+    assert sent == ["_check_chunk"] + ["_grid_chunk"] * 10  # the nominal condition, then the grid's chunks
     assert local.stdout_bytes.count(b"\n") > (10 if output_format == "table" else 84)  # every grid point was judged
     assert cluster.stdout_bytes == local.stdout_bytes
 
@@ -72,8 +79,9 @@ def test_a_monte_carlo_on_the_cluster_is_byte_identical_to_jobs_1(
     run_cli, address, monkeypatch, tmp_path, output_format
 ):
     monkeypatch.setattr(run, "CHUNK", 32)  # each point's 300 samples in 10 chunks
-    local, cluster = _both(run_cli, address, _uncertain_sweep(tmp_path), "--format", output_format)
+    local, cluster, sent = _both(run_cli, address, monkeypatch, _uncertain_sweep(tmp_path), "--format", output_format)
     assert local.exit_code == cluster.exit_code, cluster.stderr
+    assert sent == ["_check_chunk"] + ["_sample_chunk"] * 20
     assert local.exit_code in (0, 1)  # judged
     assert (b"p_low" if output_format == "csv" else b'"probability"') in local.stdout_bytes  # a Monte Carlo ran
     assert cluster.stdout_bytes == local.stdout_bytes

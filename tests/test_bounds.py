@@ -278,9 +278,10 @@ class _Told:
         self.at.append(time.perf_counter())
 
 
-def test_worst_case_tells_its_estimate_after_each_grid_point(monkeypatch, tmp_path):
-    """Four grid points: after each, the estimate is the first point's search time x the points left (so it falls
-    linearly to 0), and the first estimate is the time the three other points then take, within a factor 20."""
+def test_worst_case_tells_its_estimate_after_each_stacked_evaluation(monkeypatch, tmp_path):
+    """Four grid points searched together: after each stacked evaluation of their searches the estimate is the
+    evaluations left in their budget x the time an evaluation has taken (it ends at 0), and the first estimate is
+    the time the search then takes, within a factor 20."""
     import time
 
     from stabcheck import engine
@@ -299,9 +300,8 @@ def test_worst_case_tells_its_estimate_after_each_grid_point(monkeypatch, tmp_pa
     config = dataclasses.replace(config, rules={k: v for k, v in config.rules.items() if k == "spiral-time-to-double"})
     engine.check_file(str(path), config=config, envelope_options=EnvelopeOptions(worst_case=True, progress=told))
     end = time.perf_counter()
-    assert len(told.left) == 4 and told.left[-1] == 0.0
-    assert told.left[0] > 0
-    assert told.left == pytest.approx([told.left[0] * k / 3 for k in (3, 2, 1, 0)])
+    assert len(told.left) >= 2 + 2 + 1  # the seeds, the initial population, two generations (then the polish), the end
+    assert told.left[0] > 0 and told.left[-1] == 0.0
     took = end - told.at[0]
     assert took / 20 < told.left[0] < took * 20  # a shared machine's timings: only the order of magnitude
 

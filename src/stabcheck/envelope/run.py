@@ -45,7 +45,7 @@ from stabcheck.envelope.results import (
     Worst,
 )
 from stabcheck.envelope.sampling import draw_chunk
-from stabcheck.envelope.search import search_bounds, worst_case
+from stabcheck.envelope.search import search_bounds, worst_cases
 from stabcheck.io.envelope_paths import Context, nominal_values
 from stabcheck.rules import safety
 
@@ -72,16 +72,14 @@ def evaluate_envelope(filename: str, condition, config, grading, options: Envelo
         if uncertainty is None:
             parts.append(columns)
             continue
-        records = []
+        records, seeds = [], {}
         for i, row in enumerate(rows):
             point = columns.point(i)
-            records.append(
-                point
-                if point.problem is not None
-                else _uncertain(condition, row, point, config, grading, options, clock)
-            )
-            if options.worst_case:
-                clock.tell(options.progress, size - start - i - 1)
+            if point.problem is None:
+                point, seeds[i] = _uncertain(condition, row, point, config, grading, options)
+            records.append(point)
+        if options.worst_case:
+            records = _searched(condition, records, seeds, config, grading, options, clock, size - start - len(rows))
         parts.append(PointList(records))
     parameters = uncertainty.names if uncertainty else ()
     return EnvelopeResult(
@@ -112,21 +110,45 @@ def _off_grid(source, sweep) -> dict | None:
 
 @dataclasses.dataclass
 class _SearchClock:
-    """The worst-case search of a condition's first grid point: how many conditions it evaluated and how long it
-    took; the estimate of the time left (options.seconds_left) follows from them."""
+    """The worst-case search's estimated time left, told to the progress bar after every stacked evaluation: the
+    evaluations left in the searches' budget (seeds, initial population and every generation, SEARCH_ITERATIONS;
+    not the polish, nor a search's earlier convergence) x the time an evaluation has taken so far in this
+    condition's searches (options.seconds_left), the grid points after these at the same budget a point."""
 
+    seconds: float = 0.0  # the condition's searches before these: their time and evaluations
     evaluations: int = 0
-    seconds: float = 0.0
+    budget: list = dataclasses.field(default_factory=list)  # per search of these: its evaluations budgeted, used
+    used: list = dataclasses.field(default_factory=list)
+    seen: set = dataclasses.field(default_factory=set)
+    points: int = 0
+    began: float = 0.0
 
-    def record(self, evaluations: int, seconds: float) -> None:
-        if self.evaluations == 0 and evaluations > 0:
-            self.evaluations, self.seconds = evaluations, seconds
+    def begin(self, budget: list, points: int) -> None:
+        self.budget, self.used, self.seen, self.points = budget, [0] * len(budget), set(), points
+        self.began = time.perf_counter()
 
-    def tell(self, progress, points_left: int) -> None:
-        """Tell ``progress`` (when it has ``remaining``) the search's estimated seconds left."""
+    def tell(self, progress, requests, points_after: int) -> None:
+        """After a stacked evaluation of ``requests`` [(search, points)]: a search not among them has ended."""
+        for n, x in requests:
+            self.used[n] += len(x)
+        asked = {n for n, _ in requests}
+        self.seen |= asked
+        left = sum(max(self.budget[n] - self.used[n], 0) for n in asked)
+        left += sum(b for n, b in enumerate(self.budget) if n not in self.seen)
+        self._tell(progress, time.perf_counter() - self.began, sum(self.used), left, points_after)
+
+    def end(self, progress, points_after: int) -> None:
+        self.seconds += time.perf_counter() - self.began
+        self.evaluations += sum(self.used)
+        self._tell(progress, 0.0, 0, 0, points_after)
+
+    def _tell(self, progress, seconds: float, evaluations: int, left: int, points_after: int) -> None:
         remaining = getattr(progress, "remaining", None)
-        if remaining is not None and self.evaluations:
-            remaining(seconds_left(self.evaluations, self.seconds / self.evaluations, points_left))
+        done = self.evaluations + evaluations
+        if remaining is None or done == 0:
+            return
+        left += round(points_after * sum(self.budget) / max(self.points, 1))  # the points after: budgeted as these
+        remaining(seconds_left(left, (self.seconds + seconds) / done, 1))  # every evaluation left, as of one point
 
 
 def _grid_columns(condition, names, rows, config, grading, options: EnvelopeOptions) -> GridColumns:
@@ -176,8 +198,9 @@ def _margin_arrays(bad, passed, margin) -> np.ndarray:
     return out
 
 
-def _uncertain(condition, row, point: PointResult, config, grading, options, clock=None) -> PointResult:
-    """Monte Carlo at one grid point in chunks (counts and the KEEP worst samples per rule), then the search."""
+def _uncertain(condition, row, point: PointResult, config, grading, options) -> tuple[PointResult, _Seeds | None]:
+    """Monte Carlo at one grid point in chunks (counts and the KEEP worst samples per rule): the point with its
+    P(pass), and with --worst-case what its search starts from (_searched runs the searches of many points)."""
     source = condition.envelope
     sweep, spec = source.envelope.sweep, source.envelope.uncertainty
     swept = sweep.names if sweep else ()
@@ -214,26 +237,11 @@ def _uncertain(condition, row, point: PointResult, config, grading, options, clo
         if rule in rules or passes[j] < evaluated[j]  # the safety check where some sample fails it
     }
     probability[ALL_RULES] = Probability(int(all_pass), spec.samples)
-    worst = {}
+    seeds = None
     if options.worst_case:
         drawn_range = {n: (lo, hi) for n, lo, hi in zip(spec.names, least, greatest, strict=True) if lo <= hi}
-        worst = _search(
-            condition,
-            names,
-            row,
-            spec,
-            nominal,
-            rules,
-            point,
-            keep_m,
-            keep_x,
-            drawn_range,
-            config,
-            grading,
-            options,
-            clock or _SearchClock(),
-        )
-    return PointResult(
+        seeds = _Seeds(row, nominal, rules, keep_m, keep_x, drawn_range)
+    record = PointResult(
         point.name,
         point.values,
         point.modes,
@@ -242,58 +250,82 @@ def _uncertain(condition, row, point: PointResult, config, grading, options, clo
         None,
         probability,
         redrawn,
-        worst,
+        {},
         options.min_probability,
     )
+    return record, seeds
 
 
-def _search(
-    condition, names, row, spec, nominal, rules, point, keep_m, keep_x, drawn_range, config, grading, options, clock
-) -> dict:
-    """Per rule with a margin, the least margin over the uncertainty box (differential evolution seeded with the
-    worst samples), every evaluation through _stack_arrays, shared between rules by a cache. The box covers every
-    sample (``drawn_range``: the least and greatest value drawn per parameter); the least sampled margin is that
-    of every sample (``keep_m`` keeps each rule's least); each worst case carries its check's message there."""
-    bounds = search_bounds(spec, nominal, drawn_range)
-    cache: dict = {}
-    began = time.perf_counter()
+@dataclasses.dataclass(frozen=True)
+class _Seeds:
+    """What the worst-case search of a grid point starts from: the grid point's ``row`` and the ``nominal`` values
+    of the uncertain parameters there, the columns of ``rules``, the KEEP worst samples per rule (``keep_x``
+    with their margins ``keep_m``, a column per counted rule) and the least and greatest value drawn per
+    parameter (``drawn_range``)."""
 
-    def margins(x: np.ndarray) -> np.ndarray:
-        todo = [r for r in map(tuple, x) if r not in cache]
-        if todo:
-            rows = np.column_stack([np.broadcast_to(row, (len(todo), len(row))), np.array(todo)])
-            arrays = _stack_arrays(condition, names, rows, config, grading, rules, options.progress)
-            found = _margin_arrays(*arrays[:3])
-            for key, values in zip(todo, found, strict=True):
-                cache[key] = values
-        return np.array([cache[r] for r in map(tuple, x)])
+    row: np.ndarray
+    nominal: dict
+    rules: dict
+    keep_m: np.ndarray
+    keep_x: np.ndarray
+    drawn_range: dict
 
-    out = {}
-    for rule, j in rules.items():
-        check = point.checks[j]
-        if check.passed is None or (check.margin is None and check.passed):
-            continue  # not evaluated, or a rule without a margin (docs/rules.md §6): nothing to minimise
-        order = np.argsort(keep_m[:, j], kind="stable")[:KEEP]
-        init = keep_x[order][np.isfinite(keep_m[order, j])]
 
-        def rule_margin(x: np.ndarray, j: int = j) -> np.ndarray:
-            values = margins(x)[:, j]
-            return np.where(np.isfinite(values), values, PENALTY)
+def _searched(condition, records: list, seeds: dict, config, grading, options, clock, points_after: int) -> list:
+    """``records`` with the worst case of every rule with a margin at every grid point ``seeds`` {index: _Seeds}
+    names: the searches (differential evolution seeded with the worst samples, envelope.search.worst_case) run
+    together (envelope.search.worst_cases), every generation of all of them one stack through _stack_arrays. The
+    box covers every sample (``drawn_range``); the least sampled margin is that of every sample (``keep_m``
+    keeps each rule's least); each worst case carries its check's message there. ``points_after``: grid points
+    of the condition after these (for the estimated time left)."""
+    source = condition.envelope
+    sweep, spec = source.envelope.sweep, source.envelope.uncertainty
+    names = (*(sweep.names if sweep else ()), *spec.names)
+    searches, owners = [], []  # worst_case's arguments, and whose they are: (grid point, rule)
+    for i, seed in seeds.items():
+        bounds = search_bounds(spec, seed.nominal, seed.drawn_range)
+        for rule, j in seed.rules.items():
+            check = records[i].checks[j]
+            if check.passed is None or (check.margin is None and check.passed):
+                continue  # not evaluated, or a rule without a margin (docs/rules.md §6): nothing to minimise
+            order = np.argsort(seed.keep_m[:, j], kind="stable")[:KEEP]
+            init = seed.keep_x[order][np.isfinite(seed.keep_m[order, j])]
+            least = float(np.min(seed.keep_m[:, j])) if len(seed.keep_m) else math.inf
+            searches.append(
+                {
+                    "bounds": bounds,
+                    "init": init if len(init) else None,
+                    "seed": spec.seed,
+                    "maxiter": SEARCH_ITERATIONS,
+                    "popsize": SEARCH_POPULATION,
+                    "sampled_margin": least if math.isfinite(least) else None,
+                }
+            )
+            owners.append((i, rule))
+    columns = {rule: n for n, rule in enumerate(dict.fromkeys(rule for _, rule in owners))}
+    clock.begin([max(5, SEARCH_POPULATION * len(spec.names)) * (SEARCH_ITERATIONS + 2)] * len(searches), len(seeds))
 
-        least = float(np.min(keep_m[:, j])) if len(keep_m) else math.inf
-        found = worst_case(
-            rule_margin,
-            bounds,
-            init=init if len(init) else None,
-            seed=spec.seed,
-            maxiter=SEARCH_ITERATIONS,
-            popsize=SEARCH_POPULATION,
-            sampled_margin=least if math.isfinite(least) else None,
-        )
-        margin = None if found.margin <= -PENALTY / 2 else found.margin
+    def margins(requests: list[tuple[int, np.ndarray]]) -> list[np.ndarray]:
+        """The margins of every request (search, points (P, k)) in one stack: each search's rule at its grid
+        point, PENALTY where it is not finite (a failure without a margin is -PENALTY: _margin_arrays)."""
+        rows = np.vstack([np.column_stack([np.tile(seeds[owners[n][0]].row, (len(x), 1)), x]) for n, x in requests])
+        found = _margin_arrays(*_stack_arrays(condition, names, rows, config, grading, columns, options.progress)[:3])
+        out, at = [], 0
+        for n, x in requests:
+            values = found[at : at + len(x), columns[owners[n][1]]]
+            out.append(np.where(np.isfinite(values), values, PENALTY))
+            at += len(x)
+        clock.tell(options.progress, requests, points_after)
+        return out
+
+    results = worst_cases(margins, searches)
+    clock.end(options.progress, points_after)
+    worst: dict = {i: {} for i in seeds}
+    for (i, rule), found in zip(owners, results, strict=True):
+        check = records[i].checks[seeds[i].rules[rule]]
         sampled = found.sampled_margin
-        out[rule] = Worst(
-            margin,
+        worst[i][rule] = Worst(
+            None if found.margin <= -PENALTY / 2 else found.margin,
             check.margin_unit,
             {n: float(v) for n, v in zip(spec.names, found.x, strict=True)},
             found.failed,
@@ -301,17 +333,21 @@ def _search(
             None if sampled is None or sampled <= -PENALTY / 2 else sampled,
             found.evaluations,
         )
-    clock.record(len(cache), time.perf_counter() - began)
-    return _with_messages(out, condition, names, row, config, grading)
+    told = _with_messages(condition, names, [(seeds[i].row, w) for i, w in worst.items()], config, grading)
+    out = list(records)
+    for i, w in zip(worst, told, strict=True):
+        out[i] = dataclasses.replace(records[i], worst=w)
+    return out
 
 
-def _with_messages(worst: dict, condition, names, row, config, grading) -> dict:
-    """Each worst case with its rule's message at its parameters (e.g. the spiral's "time to double 19.7 s <
-    20 s"), from one stack of those conditions (envelope.points, batch.check_chunks, as every grid point)."""
-    if not worst:
-        return worst
-    x = np.array([list(w.values.values()) for w in worst.values()], float)
-    rows = np.column_stack([np.broadcast_to(row, (len(x), len(row))), x])
+def _with_messages(condition, names, worst: list[tuple[np.ndarray, dict]], config, grading) -> list[dict]:
+    """Each grid point's worst cases [(row, {rule: Worst})] with its rule's message at its parameters (e.g. the
+    spiral's "time to double 19.7 s < 20 s"), from one stack of all those conditions (envelope.points,
+    batch.check_chunks, as every grid point)."""
+    x = [(row, rule, w) for row, found in worst for rule, w in found.items()]
+    if not x:
+        return [found for _, found in worst]
+    rows = np.array([[*row, *w.values.values()] for row, _, w in x], float)
     built = build_points(condition, names, rows)
     messages: dict = dict(built.problems)  # row -> the problem text of a row that is not a valid condition
     index = np.flatnonzero(built.valid)
@@ -321,11 +357,15 @@ def _with_messages(worst: dict, condition, names, row, config, grading) -> dict:
             failure = checked.analysis.failure(k)
             result = batch.ConditionResult(source=(checked, k), failure=failure)
             messages[int(i)] = str(failure) if failure is not None else result
-    out = {}
-    for n, (rule, w) in enumerate(worst.items()):
-        got = messages.get(n)
-        if isinstance(got, batch.ConditionResult):
-            check = next((c for c in got.checks if c.rule == rule), None)
-            got = None if check is None else check.message
-        out[rule] = dataclasses.replace(w, message=got)
+    out, n = [], 0
+    for _, found in worst:
+        told = {}
+        for rule, w in found.items():
+            got = messages.get(n)
+            if isinstance(got, batch.ConditionResult):
+                check = next((c for c in got.checks if c.rule == rule), None)
+                got = None if check is None else check.message
+            told[rule] = dataclasses.replace(w, message=got)
+            n += 1
+        out.append(told)
     return out

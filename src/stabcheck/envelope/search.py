@@ -5,12 +5,20 @@ of Flight Control Laws*, Springer LNCIS 416): minimise the rule's margin (positi
 passing) over the box with ``scipy.optimize.differential_evolution``, the whole population
 evaluated as one stack (``vectorized=True``), the initial population seeded with the worst
 Monte Carlo samples, a fixed seed, and the best member polished with L-BFGS-B.
+
+Many searches (every rule at every grid point of a chunk) run together through ``worst_cases``: each search is
+scipy's own, in a thread of its own, and whenever every running search waits for margins, their points are
+evaluated as one stack in one call. Each search sees the same margins as when run alone, so its result is
+the same (the search is deterministic): only the number of calls to the engine changes.
 """
 
 from __future__ import annotations
 
+import functools
 import inspect
-from collections.abc import Callable
+import itertools
+import threading
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,6 +28,7 @@ from stabcheck.io.envelope_paths import POSITIVE
 from stabcheck.io.envelope_spec import SIGMAS, UncertaintySpec
 
 POSITIVE_FLOOR = 1e-3  # a quantity that must stay positive is searched down to this fraction of its nominal
+THREADS = 256  # searches running at once in worst_cases (each in a thread, waiting while the stack is evaluated)
 
 
 class NonFiniteMarginError(ArithmeticError):
@@ -137,3 +146,109 @@ def worst_case(
         best, x = float(np.min(seed_margins)), seeded[int(np.argmin(seed_margins))]
     improved = sampled is None or best < sampled - 1e-9 * (1 + abs(sampled))
     return WorstCase(best, x, "search" if improved else "sampling", count[0], sampled)
+
+
+class _Stopped(BaseException):
+    """Ends a search of worst_cases once another has failed (a BaseException: scipy passes it through)."""
+
+
+def worst_cases(
+    evaluate: Callable[[list[tuple[int, np.ndarray]]], Sequence[np.ndarray]],
+    searches: Sequence[dict],
+    threads: int = THREADS,
+) -> list[WorstCase]:
+    """Run ``worst_case(margin, **searches[i])`` for every i, the searches' points evaluated together.
+
+    ``evaluate(requests)`` maps every waiting search's points, [(i, points (P, k))] in the order of i, to their
+    margins [(P,)] in one call (one stack through the engine). Up to ``threads`` searches run at once, each in a
+    thread whose ``margin`` hands its points over and waits; when every running search waits (or has ended),
+    the calling thread evaluates their points and hands each its margins. A search's result is the one it has
+    alone (the same margins, and worst_case is deterministic). An error raised by ``evaluate`` or by a search
+    stops the others and is raised here.
+    """
+    return _Stack(searches).run(evaluate, threads)
+
+
+class _Stack:
+    """The searches of worst_cases and what passes between their threads and the calling one, under ``turn``:
+    the calling thread waits on ``turn`` until no search runs, a search on its own event until it is answered."""
+
+    def __init__(self, searches: Sequence[dict]) -> None:
+        self.searches = searches
+        self.done: list[WorstCase | None] = [None] * len(searches)
+        self.waiting: dict[int, np.ndarray] = {}  # the points of the searches waiting for their margins
+        self.answers: dict[int, np.ndarray] = {}
+        self.answered = [threading.Event() for _ in searches]
+        self.running: set[int] = set()  # searches started, not ended and not waiting
+        self.errors: list[BaseException] = []
+        self.queue = iter(range(len(searches)))
+        self.turn = threading.Condition()
+
+    def run(self, evaluate, threads: int) -> list[WorstCase]:
+        self.running = set(itertools.islice(self.queue, max(threads, 1)))
+        workers = [threading.Thread(target=self._work, args=(i,), daemon=True) for i in sorted(self.running)]
+        for worker in workers:
+            worker.start()
+        while True:
+            try:
+                with self.turn:
+                    self.turn.wait_for(lambda: not self.running and (not self.errors or not self.waiting))
+                    if self.errors or not self.waiting:
+                        break
+                    requests = sorted(self.waiting.items())
+                    self.waiting.clear()
+                    self.running.update(i for i, _ in requests)  # running again once answered
+                margins = evaluate(requests)
+                with self.turn:
+                    self.answers.update((i, m) for (i, _), m in zip(requests, margins, strict=True))
+                for i, _ in requests:
+                    self.answered[i].set()
+            except BaseException as exc:  # an error of evaluate, or an interrupt: every search stops
+                self._stop(exc)
+        for worker in workers:
+            worker.join()
+        if self.errors:
+            raise self.errors[0]
+        return [found for found in self.done if found is not None]
+
+    def _stop(self, exc: BaseException) -> None:
+        with self.turn:
+            self.errors.append(exc)
+            self.turn.notify()
+        for event in self.answered:
+            event.set()
+
+    def _margin(self, i: int, points: np.ndarray) -> np.ndarray:
+        """Search i's margins at ``points``: handed over, then waited for."""
+        with self.turn:
+            if self.errors:
+                raise _Stopped
+            self.waiting[i] = points
+            self.running.discard(i)
+            if not self.running:
+                self.turn.notify()
+        self.answered[i].wait()
+        with self.turn:
+            self.answered[i].clear()
+            self.running.add(i)
+            self.waiting.pop(i, None)
+            if i in self.answers:
+                return self.answers.pop(i)
+            raise _Stopped
+
+    def _work(self, i: int | None) -> None:
+        """Run search i, then the next not started, until none is left (or one has failed)."""
+        while i is not None:
+            try:
+                self.done[i] = worst_case(functools.partial(self._margin, i), **self.searches[i])
+            except _Stopped:
+                pass
+            except BaseException as exc:  # raised by worst_cases, in the calling thread
+                self._stop(exc)
+            with self.turn:  # the next search starts in the turn this one ends: never seen as all waiting between
+                self.running.discard(i)
+                i = None if self.errors else next(self.queue, None)
+                if i is not None:
+                    self.running.add(i)
+                if not self.running:
+                    self.turn.notify()

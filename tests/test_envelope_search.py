@@ -143,3 +143,76 @@ def test_the_uncertain_navion_example_fails_only_at_a_corner_the_search_finds():
     np.testing.assert_allclose(result.x, corner, rtol=1e-6)
     assert result.failed and result.found_by == "search"
     assert math.log(2) / spiral_roots(*(np.array([c]) for c in corner))[0] == pytest.approx(19.74, abs=0.01)
+
+
+# --- worst_cases: many searches, their points evaluated together ---------------------------------------------------
+
+
+def _spiral_searches():
+    """Twelve searches of the spiral margin (spiral_margin, roots of 4x4 matrices) over boxes of (Cnb, Clb), some
+    seeded, with their own seeds, iterations and populations: each margin a function of its own box's shift."""
+    rng = np.random.default_rng(7)
+    searches, shifts = [], []
+    for n in range(12):
+        lo_n, lo_l = 0.04 + 0.005 * n, -0.12 + 0.004 * n
+        bounds = [(lo_n, lo_n + 0.06), (lo_l, lo_l + 0.09)]
+        init = None if n % 3 == 0 else np.column_stack([rng.uniform(*bounds[0], 8), rng.uniform(*bounds[1], 8)])
+        searches.append({"bounds": bounds, "init": init, "seed": n, "maxiter": 10 + n, "popsize": 5 + n % 4})
+        shifts.append(1e-3 * n)
+    return searches, shifts
+
+
+def test_searches_run_together_find_what_each_finds_alone():
+    """worst_cases gives every search the result worst_case gives it alone (margin, x, found_by and evaluations
+    exactly), while each call evaluates the points of several searches together (fewer calls than searches'
+    calls), always in the order of the searches."""
+    from stabcheck.envelope.search import worst_cases
+
+    searches, shifts = _spiral_searches()
+    alone_calls = []
+
+    def alone_margin(x, s):
+        alone_calls.append(len(x))
+        return spiral_margin(x) + s
+
+    alone = [
+        worst_case(lambda x, s=s: alone_margin(x, s), **search) for search, s in zip(searches, shifts, strict=True)
+    ]
+    calls = []
+
+    def evaluate(requests):
+        calls.append([i for i, _ in requests])
+        return [spiral_margin(x) + shifts[i] for i, x in requests]
+
+    together = worst_cases(evaluate, searches, threads=5)
+    for a, b in zip(alone, together, strict=True):
+        assert (a.margin, a.found_by, a.evaluations) == (b.margin, b.found_by, b.evaluations)
+        assert a.sampled_margin == b.sampled_margin
+        np.testing.assert_array_equal(a.x, b.x)
+    assert all(c == sorted(c) for c in calls)
+    assert max(len(c) for c in calls) == 5  # at most `threads` searches at once, and that many at once
+    assert len(calls) < len(alone_calls) / 3
+
+
+def test_an_error_of_the_evaluation_or_of_a_search_stops_every_search_and_is_raised():
+    from stabcheck.envelope.search import worst_cases
+
+    searches, _ = _spiral_searches()
+    seen = []
+
+    def failing(requests):
+        seen.append(len(requests))
+        if len(seen) == 3:
+            raise ZeroDivisionError("the engine failed")
+        return [spiral_margin(x) for _, x in requests]
+
+    with pytest.raises(ZeroDivisionError, match="the engine failed"):
+        worst_cases(failing, searches, threads=4)
+    assert len(seen) == 3  # nothing evaluated after the error
+
+    def not_finite(requests):  # the fourth search's margin is NaN: NonFiniteMarginError from its worst_case
+        return [np.full(len(x), np.nan) if i == 3 else spiral_margin(x) for i, x in requests]
+
+    with pytest.raises(NonFiniteMarginError):
+        worst_cases(not_finite, searches, threads=4)
+    assert worst_cases(failing, [], threads=4) == []

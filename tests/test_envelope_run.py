@@ -200,6 +200,45 @@ def test_the_uncertain_navion_example_as_shipped(run_cli, tmp_path):
     check_worst_case(run_cli, ROOT / "aircraft" / "navion-uncertain.yaml")
 
 
+def test_the_searches_run_together_find_the_worst_cases_found_one_at_a_time(run_cli, tmp_path, monkeypatch):
+    """--worst-case on two grid points with three uncertain parameters (one normal): every rule's search at every
+    grid point run together (envelope.search.worst_cases, one stack per evaluation) gives what one search at a
+    time gives (THREADS = 1: each stack holds the points of one rule's search at one grid point, as the searches
+    ran before they were stacked): the same exit code, verdicts, failed rules, P(pass), found_by, evaluations and
+    messages exactly, and the same worst-case margins and values to 1e-9 relative."""
+    text = uncertain_navion(tmp_path, 100).read_text().replace("    CL: 0.41\n", "")
+    text = text.replace("coefficients.Cnr: {relative: 0.3}", "coefficients.Cnr: {sigma: 0.02}")
+    path = write(
+        tmp_path, "grid.yaml", text.replace("    uncertainty:", "    sweep:\n      V: [150, 200]\n    uncertainty:")
+    )
+    calls = []
+    import stabcheck.envelope.run as run
+
+    monkeypatch.setattr(run, "SEARCH_ITERATIONS", 8)  # shorter searches, the same code
+
+    stack_arrays = run._stack_arrays
+    monkeypatch.setattr(run, "_stack_arrays", lambda *a: calls.append(len(a[2])) or stack_arrays(*a))
+    code, together = report(run_cli, "--worst-case", path)
+    stacked = len(calls)
+    monkeypatch.setattr("stabcheck.envelope.search.THREADS", 1)
+    code_alone, alone = report(run_cli, "--worst-case", path)
+    assert stacked < (len(calls) - stacked) / 8  # every rule's search (eight) in the same stacks
+    assert code == code_alone
+    points = [c["points"] for c in (together["files"][0]["conditions"][0], alone["files"][0]["conditions"][0])]
+    assert len(points[0]) == len(points[1]) == 2
+    for a, b in zip(*points, strict=True):
+        worst_a, worst_b = a.pop("worst"), b.pop("worst")
+        assert a == b
+        assert list(worst_a) == list(worst_b) and len(worst_a) >= 5
+        for rule, w in worst_a.items():
+            v = worst_b[rule]
+            for key in ("margin", "sampled_margin"):
+                assert w.pop(key) == pytest.approx(v.pop(key), rel=1e-9, abs=1e-300)
+            assert w.pop("values") == pytest.approx(v.pop("values"), rel=1e-9)
+            assert w == v
+    assert together["passed"] == alone["passed"]
+
+
 def test_csv_is_one_row_per_grid_point_and_pandas_reads_it(run_cli):
     pandas = pytest.importorskip("pandas")
     result = run_cli("--format", "csv", ROOT / "aircraft" / "navion-envelope.yaml")

@@ -155,18 +155,18 @@ class _Stopped(BaseException):
 def worst_cases(
     evaluate: Callable[[list[tuple[int, np.ndarray]]], Sequence[np.ndarray]],
     searches: Sequence[dict],
-    threads: int = THREADS,
+    threads: int | None = None,
 ) -> list[WorstCase]:
     """Run ``worst_case(margin, **searches[i])`` for every i, the searches' points evaluated together.
 
     ``evaluate(requests)`` maps every waiting search's points, [(i, points (P, k))] in the order of i, to their
-    margins [(P,)] in one call (one stack through the engine). Up to ``threads`` searches run at once, each in a
-    thread whose ``margin`` hands its points over and waits; when every running search waits (or has ended),
-    the calling thread evaluates their points and hands each its margins. A search's result is the one it has
-    alone (the same margins, and worst_case is deterministic). An error raised by ``evaluate`` or by a search
-    stops the others and is raised here.
+    margins [(P,)] in one call (one stack through the engine). Up to ``threads`` (default THREADS) searches run
+    at once, each in a thread whose ``margin`` hands its points over and waits; when every running search waits
+    (or has ended), the calling thread evaluates their points and hands each its margins. A search's result is
+    the one it has alone (the same margins, and worst_case is deterministic). An error raised by ``evaluate`` or
+    by a search stops the others and is raised here.
     """
-    return _Stack(searches).run(evaluate, threads)
+    return _Stack(searches).run(evaluate, THREADS if threads is None else threads)
 
 
 class _Stack:

@@ -11,7 +11,9 @@ same way (its AVL files were read once, by the loader).
 Work is chunked: grid points CHUNK at a time; at each grid point the samples CHUNK at a time, keeping
 only counts (passes and evaluations per rule, all-pass, redraws) and the KEEP worst samples per rule,
 so memory does not grow with the number of samples. The worst samples seed the worst-case search
-(envelope.search.worst_case) of each rule with --worst-case.
+(envelope.search.worst_case) of each rule with --worst-case; the searches of every rule at every grid point
+of a chunk run together (envelope.search.worst_cases), each stacked evaluation holding the points of all of
+them (up to envelope.search.THREADS searches at once).
 """
 
 from __future__ import annotations
@@ -45,7 +47,7 @@ from stabcheck.envelope.results import (
     Worst,
 )
 from stabcheck.envelope.sampling import draw_chunk
-from stabcheck.envelope.search import search_bounds, worst_cases
+from stabcheck.envelope.search import evaluations_before_polish, search_bounds, worst_cases
 from stabcheck.io.envelope_paths import Context, nominal_values
 from stabcheck.rules import safety
 
@@ -303,7 +305,8 @@ def _searched(condition, records: list, seeds: dict, config, grading, options, c
             )
             owners.append((i, rule))
     columns = {rule: n for n, rule in enumerate(dict.fromkeys(rule for _, rule in owners))}
-    clock.begin([max(5, SEARCH_POPULATION * len(spec.names)) * (SEARCH_ITERATIONS + 2)] * len(searches), len(seeds))
+    budget = evaluations_before_polish(len(spec.names), SEARCH_POPULATION, SEARCH_ITERATIONS)
+    clock.begin([budget] * len(searches), len(seeds))
 
     def margins(requests: list[tuple[int, np.ndarray]]) -> list[np.ndarray]:
         """The margins of every request (search, points (P, k)) in one stack: each search's rule at its grid

@@ -76,6 +76,17 @@ def search_bounds(spec: UncertaintySpec, nominal: dict, sampled: dict | None = N
     return bounds
 
 
+def population_size(k: int, popsize: int) -> int:
+    """Members of worst_case's population: ``popsize`` per parameter of ``k``, at least 5."""
+    return max(5, popsize * k)
+
+
+def evaluations_before_polish(k: int, popsize: int, maxiter: int) -> int:
+    """The most evaluations worst_case makes before its polish: its seeds, its initial population and ``maxiter``
+    generations, a population each (fewer when the search converges earlier)."""
+    return population_size(k, popsize) * (maxiter + 2)
+
+
 def worst_case(
     margin: Callable[[np.ndarray], np.ndarray],
     bounds,
@@ -117,7 +128,7 @@ def worst_case(
         count[0] += len(points)
         return values if np.ndim(x) > 1 else values[0]
 
-    size = max(5, popsize * k)
+    size = population_size(k, popsize)
     seeded = np.empty((0, k)) if init is None else np.clip(np.atleast_2d(np.asarray(init, float)), lo, hi)[:size]
     seed_margins = stacked(seeded.T) if len(seeded) else None
     sampled = None if seed_margins is None else float(np.min(seed_margins))

@@ -305,6 +305,9 @@ def _searched(condition, records: list, seeds: dict, config, grading, options, c
             )
             owners.append((i, rule))
     columns = {rule: n for n, rule in enumerate(dict.fromkeys(rule for _, rule in owners))}
+    import scipy.optimize  # the search's lazy imports, done before its clock starts
+    import scipy.stats  # noqa: F401
+
     budget = evaluations_before_polish(len(spec.names), SEARCH_POPULATION, SEARCH_ITERATIONS)
     clock.begin([budget] * len(searches), len(seeds))
 

@@ -177,6 +177,9 @@ def worst_cases(
     the one it has alone (the same margins, and worst_case is deterministic). An error raised by ``evaluate`` or
     by a search stops the others and is raised here.
     """
+    import scipy.optimize  # worst_case's lazy imports, done here once rather than in racing threads
+    import scipy.stats  # noqa: F401
+
     return _Stack(searches).run(evaluate, THREADS if threads is None else threads)
 
 

@@ -128,7 +128,8 @@ def commands() -> list[str]:
     out = []
     for _, _, text in blocks("sh"):
         out += [line for line in text.split("\n") if line.startswith("stabcheck ")]
-    return out
+    # --dask needs a running cluster: tests/test_dask.py runs the command against a LocalCluster of its own
+    return [line for line in out if "--dask" not in line]
 
 
 def _tier(line: str):

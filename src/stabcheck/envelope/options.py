@@ -30,8 +30,9 @@ class Progress(Protocol):
 
 
 def seconds_left(evaluations_per_point: int, seconds_per_evaluation: float, points_left: int) -> float:
-    """The time the worst-case search still needs: the evaluations of one grid point's search x the time one
-    evaluation took (both measured at the condition's first grid point) x the grid points left."""
+    """The time the worst-case search still needs: the evaluations left of a grid point's searches x the time one
+    evaluation has taken so far x the grid points (envelope.run._SearchClock passes every evaluation left, as of
+    one point)."""
     return max(evaluations_per_point, 0) * max(seconds_per_evaluation, 0.0) * max(points_left, 0)
 
 

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
+import signal
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -84,6 +86,29 @@ def run_command(*args, input=None, env=None, cwd=None) -> Ran:
         sys.stderr.flush()
         out, err = streams[0].getvalue(), streams[1].getvalue()
     return Ran(code, out, err)
+
+
+class Hung(BaseException):
+    """Raised by ``within`` when its time is up. A BaseException, so neither the command's guard (which turns an
+    Exception into exit 3) nor an ``except Exception`` in the code under test can swallow it."""
+
+
+@contextlib.contextmanager
+def within(seconds: float):
+    """Fail (raise Hung) when the block takes longer than ``seconds`` of wall time: an in-process run that would
+    block (on a FIFO, say) fails the test instead of hanging the suite. SIGALRM interrupts a blocking system call
+    such as opening a FIFO that has no reader; Unix only, in the main thread, as pytest runs the tests."""
+
+    def expired(_signum, _frame):
+        raise Hung(f"still running after {seconds} s: it would have blocked")
+
+    previous = signal.signal(signal.SIGALRM, expired)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 @pytest.fixture

@@ -13,24 +13,10 @@ import sys
 
 import pytest
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, within
 
 NAVION = ROOT / "aircraft" / "navion.yaml"
 ENV = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "PYTHONDONTWRITEBYTECODE": "1"}
-
-
-def stabcheck(*args, timeout=120, **kwargs):
-    """The command in a subprocess with a timeout, for the FIFO targets: a write that blocked on a FIFO would
-    hang the suite (every other target runs in-process, through run_cli)."""
-    return subprocess.run(
-        [sys.executable, "-m", "stabcheck", *map(str, args)],
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-        check=False,
-        env=ENV,
-        **kwargs,
-    )
 
 
 def leftovers(folder) -> list[str]:
@@ -56,11 +42,14 @@ def command(kind: str, target) -> list[str]:
 
 
 @pytest.mark.parametrize(("kind", "name"), WRITERS)
-def test_a_fifo_target_is_refused_at_once(tmp_path, kind, name):
+def test_a_fifo_target_is_refused_at_once(tmp_path, run_cli, kind, name):
+    """In-process under a time limit (conftest.within): a write that blocked on the FIFO fails the test
+    instead of hanging the suite."""
     fifo = tmp_path / name
     os.mkfifo(fifo)
-    result = stabcheck(*command(kind, fifo), timeout=60)
-    assert result.returncode == 2, result.stderr
+    with within(60):
+        result = run_cli(*command(kind, fifo))
+    assert result.exit_code == 2, result.stderr
     assert result.stderr.startswith(f"stabcheck: cannot write {fifo}: a named pipe (FIFO); not replaced")
     assert "Traceback" not in result.stderr and leftovers(tmp_path) == []
 

@@ -14,7 +14,7 @@ import os
 
 import pytest
 
-from tests.conftest import REFERENCE, ROOT
+from tests.conftest import REFERENCE, ROOT, within
 
 BASE = (REFERENCE / "etkin-747-cruise.yaml").read_text()
 NAVION = (REFERENCE / "navion-nelson.yaml").read_text()
@@ -438,22 +438,14 @@ def test_dev_zero_is_refused_at_once(run_cli):
     check_stderr(result, "/dev/zero: a character device, not a regular file", "/dev/zero")
 
 
-def test_a_fifo_is_refused_without_waiting_for_a_writer(tmp_path):
-    """Runs the command in a subprocess with a timeout: a reader that blocked on the FIFO would hang the suite."""
-    import subprocess
-    import sys
-
+def test_a_fifo_is_refused_without_waiting_for_a_writer(tmp_path, run_cli):
+    """In-process under a time limit (conftest.within): a reader that blocked on the FIFO fails the test instead
+    of hanging the suite."""
     fifo = tmp_path / "pipe.yaml"
     os.mkfifo(fifo)
-    result = subprocess.run(
-        [sys.executable, "-m", "stabcheck", str(fifo)],
-        capture_output=True,
-        text=True,
-        timeout=30,
-        check=False,
-        env={**os.environ, "PYTHONPATH": str(ROOT / "src")},
-    )
-    assert result.returncode == 2, result.stderr
+    with within(30):
+        result = run_cli(fifo)
+    assert result.exit_code == 2, result.stderr
     assert result.stderr.startswith(f"{fifo}: a named pipe (FIFO), not a regular file"), result.stderr
 
 

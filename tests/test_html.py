@@ -120,6 +120,9 @@ FLAGS = [
 ]
 
 
+# Slow (a browser start is seconds of CPU): the default run renders one page in Chromium, the command's
+# (test_html_cli); this one and the uncertain condition's (test_plot_envelopes) run in the slow tier.
+@pytest.mark.slow
 @pytest.mark.skipif(
     BROWSER is None,
     reason="no Chromium found (/usr/bin/chromium or chromium on PATH): the HTML report was not rendered in a browser",

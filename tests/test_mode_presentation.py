@@ -37,6 +37,30 @@ def _invoke(*args: str):
     return runner.invoke(command, list(args), catch_exceptions=False, env={"NO_COLOR": "1"})
 
 
+@pytest.fixture(scope="module")
+def output(tmp_path_factory):
+    """output(format, path) -> the command's report of ``path`` (run from the repository's root) in ``format``
+    ("json", "table", "html"; the HTML page written with -o and read back), run once per module: the tests
+    only read the reports, so each is computed once and shared."""
+    folder = tmp_path_factory.mktemp("reports")
+    reports: dict = {}
+
+    def report(output_format: str, path: str) -> str:
+        if (output_format, path) not in reports:
+            with pytest.MonkeyPatch.context() as patch:
+                patch.chdir(ROOT)
+                if output_format == "html":
+                    out = folder / f"{len(reports)}.html"
+                    assert _invoke("--format", "html", "-o", str(out), path).exit_code in (0, 1)
+                    text = out.read_text("utf-8")
+                else:
+                    text = _invoke("--format", output_format, path).stdout
+            reports[output_format, path] = text
+        return reports[output_format, path]
+
+    return report
+
+
 class Rows(HTMLParser):
     """The cells of every row of the tables of one class."""
 
@@ -64,11 +88,9 @@ class Rows(HTMLParser):
             self.cell += data
 
 
-def html_rows(path: str, table_class: str, tmp_path) -> list[list[str]]:
-    out = tmp_path / "report.html"
-    assert _invoke("--format", "html", "-o", str(out), path).exit_code in (0, 1)
+def html_rows(page: str, table_class: str) -> list[list[str]]:
     parser = Rows(table_class)
-    parser.feed(out.read_text("utf-8"))
+    parser.feed(page)
     return [row for row in parser.rows if row]
 
 
@@ -83,12 +105,11 @@ def expected_time(eigenvalues) -> str:
 
 
 @pytest.mark.parametrize("path", [CESSNA, DIVERGENT])
-def test_the_html_page_and_the_table_show_each_modes_time_by_the_same_name(path, tmp_path, monkeypatch):
-    monkeypatch.chdir(ROOT)
-    document = json.loads(_invoke("--format", "json", path).stdout)
+def test_the_html_page_and_the_table_show_each_modes_time_by_the_same_name(path, output):
+    document = json.loads(output("json", path))
     modes = document["files"][0]["conditions"][0]["modes"]
-    html = {(row[0], row[1]): row[-1] for row in html_rows(path, "modes", tmp_path)}
-    table = _invoke(path).stdout
+    html = {(row[0], row[1]): row[-1] for row in html_rows(output("html", path), "modes")}
+    table = output("table", path)
     for name, label in LABELS.items():
         eigenvalues = modes[name]["exact"]["eigenvalues"]
         want = expected_time(eigenvalues)
@@ -97,19 +118,17 @@ def test_the_html_page_and_the_table_show_each_modes_time_by_the_same_name(path,
         assert row.endswith(want), (name, row)
 
 
-def test_the_cessnas_roll_mode_reads_tau_in_both(tmp_path, monkeypatch):
-    monkeypatch.chdir(ROOT)
-    document = json.loads(_invoke("--format", "json", CESSNA).stdout)
+def test_the_cessnas_roll_mode_reads_tau_in_both(output):
+    document = json.loads(output("json", CESSNA))
     (root,) = document["files"][0]["conditions"][0]["modes"]["roll_subsidence"]["exact"]["eigenvalues"]
     tau = shown(-1 / root[0], ".3g")
-    (row,) = [r for r in html_rows(CESSNA, "modes", tmp_path) if r[:2] == ["roll subsidence", "exact"]]
+    (row,) = [r for r in html_rows(output("html", CESSNA), "modes") if r[:2] == ["roll subsidence", "exact"]]
     assert row[-1] == f"τ {tau}" == "τ 0.0768"
     assert shown(math.log(2) / -root[0], ".3g") not in " ".join(row)  # not its time to half (0.0533)
 
 
-def test_a_period_rules_margin_is_in_seconds_beside_the_frequency(tmp_path, monkeypatch):
-    monkeypatch.chdir(ROOT)
-    document = json.loads(_invoke("--format", "json", ENVELOPE).stdout)
+def test_a_period_rules_margin_is_in_seconds_beside_the_frequency(output):
+    document = json.loads(output("json", ENVELOPE))
     condition = document["files"][0]["conditions"][0]
     limit = {c["rule"]: c["limit"] for c in condition["checks"]}["short-period-period"]
     worst = min(
@@ -118,15 +137,14 @@ def test_a_period_rules_margin_is_in_seconds_beside_the_frequency(tmp_path, monk
     )
     (_, im), _ = worst["modes"]["short_period"]["eigenvalues"]
     seconds = shown(2 * math.pi / abs(im) - limit, ".3g")  # the period there, less the limit
-    line = next(line for line in _invoke(ENVELOPE).stdout.splitlines() if line.startswith("worst short-period-period"))
+    line = next(line for line in output("table", ENVELOPE).splitlines() if line.startswith("worst short-period-period"))
     assert f"margin {seconds} s (" in line and "rad/s)" in line
-    cells = {row[1]: row[2] for row in html_rows(ENVELOPE, "worst-cases", tmp_path)}
+    cells = {row[1]: row[2] for row in html_rows(output("html", ENVELOPE), "worst-cases")}
     assert re.fullmatch(rf"{re.escape(seconds)} s \([\d.]+ rad/s\)", cells["short-period-period"])
 
 
-def test_the_spirals_worst_case_row_gives_its_time_to_double(tmp_path, monkeypatch):
-    monkeypatch.chdir(ROOT)
-    document = json.loads(_invoke("--format", "json", ENVELOPE).stdout)
+def test_the_spirals_worst_case_row_gives_its_time_to_double(output):
+    document = json.loads(output("json", ENVELOPE))
     condition = document["files"][0]["conditions"][0]
     worst = min(
         condition["points"],
@@ -135,9 +153,9 @@ def test_the_spirals_worst_case_row_gives_its_time_to_double(tmp_path, monkeypat
     ((sigma, _),) = worst["modes"]["spiral"]["eigenvalues"]
     assert sigma < 0  # the shipped envelope's spiral is stable everywhere: it has no time to double
     want = f"spiral stable: no time to double (τ {shown(-1 / sigma, '.3g')} s)"
-    line = next(line for line in _invoke(ENVELOPE).stdout.splitlines() if line.startswith("worst spiral"))
+    line = next(line for line in output("table", ENVELOPE).splitlines() if line.startswith("worst spiral"))
     assert line.endswith(want)
-    cells = {row[1]: row[2] for row in html_rows(ENVELOPE, "worst-cases", tmp_path)}
+    cells = {row[1]: row[2] for row in html_rows(output("html", ENVELOPE), "worst-cases")}
     assert cells["spiral-time-to-double"].endswith(want)
     sigma = 0.0448  # a divergent spiral: t2 = ln 2/σ
     assert doubling_text(math.log(2) / sigma, None, None) == f"t2 {shown(math.log(2) / sigma, '.3g')} s"
@@ -152,12 +170,9 @@ def test_the_margin_text():
     assert margin_text(None, "1/s") == "no margin (not judged)"
 
 
-def test_the_undamped_dutch_roll_approximation_reads_the_same_in_both(tmp_path, monkeypatch):
-    monkeypatch.chdir(ROOT)
-    (row,) = [r for r in html_rows(CESSNA, "modes", tmp_path) if r[:2] == ["Dutch roll", "notes"]]
+def test_the_undamped_dutch_roll_approximation_reads_the_same_in_both(output):
+    (row,) = [r for r in html_rows(output("html", CESSNA), "modes") if r[:2] == ["Dutch roll", "notes"]]
     assert row[4] == "—¹"  # ζ: the notes' eq. 11 has no damping term, as the table says, not a ζ of 0
-    (line,) = [line for line in _invoke(CESSNA).stdout.splitlines() if "—¹" in line]
+    (line,) = [line for line in output("table", CESSNA).splitlines() if "—¹" in line]
     assert line.split()[:2] == ["notes", "0±3.05j"] and row[2] == "0±3.05j"
-    out = tmp_path / "report.html"
-    _invoke("--format", "html", "-o", str(out), CESSNA)
-    assert "has no damping term; ζ is not estimated" in out.read_text("utf-8")
+    assert "has no damping term; ζ is not estimated" in output("html", CESSNA)

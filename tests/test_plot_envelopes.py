@@ -257,6 +257,7 @@ def test_html_of_a_sweep_has_failed_points_first_and_worst_grid_points(run_cli, 
     assert "loci over 12 grid points, coloured by V" in html_text and not page.of("probability")
 
 
+@pytest.mark.slow  # the default run renders one page in Chromium (test_html_cli)
 @pytest.mark.skipif(
     BROWSER is None,
     reason="no Chromium found (/usr/bin/chromium or chromium on PATH; .ci/run "

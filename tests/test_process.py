@@ -4,8 +4,9 @@ run_command, which calls the same ``stabcheck.cli.main``) gives, so the in-proce
 what only a process shows: an ASCII-only stdout (PYTHONIOENCODING=ascii) still gets the report's UTF-8.
 
 The other process-level tests stay beside what they test: a closed pipe and Ctrl-C (test_gate_cli), SIGTERM
-and a file-size limit during a write, FIFO targets (test_attacks_writers), a FIFO input (test_bad_inputs),
-what a run or an import loads (test_stack, test_api, test_plots), matplotlib hidden (test_plot_cli_no_matplotlib).
+and a file-size limit during a write (test_attacks_writers), what a run or an import loads (test_stack,
+test_api, test_plots), matplotlib hidden (test_plot_cli_no_matplotlib). A FIFO target or input runs in-process
+under a time limit (conftest.within), which fails a run that would block instead of hanging the suite.
 """
 
 from __future__ import annotations

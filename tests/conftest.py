@@ -117,9 +117,9 @@ def run_cli():
     return run_command
 
 
-@pytest.fixture
-def drawn(monkeypatch):
-    """Record what stabcheck.plots.plot_command.figure_for returned (the Figure and the plotting functions' dicts)."""
+def spy_on_figures(patch: pytest.MonkeyPatch) -> list:
+    """Make stabcheck.plots.plot_command.figure_for record what it returns (the Figure and the plotting
+    functions' dicts) in the list returned, the real function still drawing the picture."""
     from stabcheck.plots import plot_command
 
     calls = []
@@ -130,5 +130,34 @@ def drawn(monkeypatch):
         calls.append(out)
         return out
 
-    monkeypatch.setattr(plot_command, "figure_for", spy)
+    patch.setattr(plot_command, "figure_for", spy)
     return calls
+
+
+@pytest.fixture
+def drawn(monkeypatch):
+    """What stabcheck.plots.plot_command.figure_for returned during the test (spy_on_figures)."""
+    return spy_on_figures(monkeypatch)
+
+
+@dataclass(frozen=True)
+class Drawn:
+    """One picture command's run: what it said (Ran), the picture file and what figure_for returned."""
+
+    ran: Ran
+    picture: Path
+    figure: object
+    drawn: object
+
+
+@pytest.fixture(scope="session")
+def nt33a_response(tmp_path_factory) -> Drawn:
+    """``stabcheck plot --kind response aircraft/nt33a-approach.yaml -o response.png``, run once for the session:
+    a response picture is seconds of work, and the tests that read it (test_plot_expected, test_plot_cli) only
+    read the figure and the file."""
+    picture = tmp_path_factory.mktemp("response") / "response.png"
+    with pytest.MonkeyPatch.context() as patch:
+        calls = spy_on_figures(patch)
+        ran = run_command("plot", "--kind", "response", ROOT / "aircraft" / "nt33a-approach.yaml", "-o", picture)
+    assert ran.exit_code == 0 and len(calls) == 1, ran.stderr
+    return Drawn(ran, picture, *calls[0])

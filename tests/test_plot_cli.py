@@ -27,7 +27,6 @@ from tests.conftest import ROOT
 
 NAVION = ROOT / "aircraft" / "navion.yaml"
 B747 = ROOT / "aircraft" / "boeing-747-cruise.yaml"
-NT33A = ROOT / "aircraft" / "nt33a-approach.yaml"
 MAGIC = {".png": b"\x89PNG\r\n\x1a\n", ".pdf": b"%PDF-"}
 INSTALL = "pip install 'stabcheck[plot]'"
 KIND_ARGS = {
@@ -51,8 +50,18 @@ def assert_valid_picture(path) -> None:
 # --- stabcheck plot ---------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("suffix", [".png", pytest.param(".svg", marks=pytest.mark.slow), ".pdf"])
-@pytest.mark.parametrize("kind", list(KIND_ARGS))
+# The SVGs and the response in the slow tier: a response picture is seconds of work, and the default run writes
+# one as PNG through the command (conftest.nt33a_response); the other kinds' PDFs show that suffix.
+@pytest.mark.parametrize(
+    ("kind", "suffix"),
+    [
+        (kind, suffix)
+        if kind != "response" and suffix != ".svg"
+        else pytest.param(kind, suffix, marks=pytest.mark.slow)
+        for kind in KIND_ARGS
+        for suffix in (".png", ".svg", ".pdf")
+    ],
+)
 def test_plot_writes_each_suffix(run_cli, tmp_path, kind, suffix):
     out = tmp_path / f"picture{suffix}"
     result = run_cli("plot", "--kind", kind, *KIND_ARGS[kind], NAVION, "-o", out)
@@ -120,10 +129,11 @@ def test_mil_charts_need_a_class_and_category(run_cli, tmp_path):
     assert result.exit_code == 2 and "Class" in result.stderr and not (tmp_path / "dr.png").exists()
 
 
-def test_response_starts_at_the_unit_disturbances(run_cli, tmp_path, drawn):
-    result = run_cli("plot", "--kind", "response", NT33A, "-o", tmp_path / "response.pdf")
-    assert result.exit_code == 0, result.stderr
-    fig, motions = drawn[0]
+def test_response_starts_at_the_unit_disturbances(nt33a_response):
+    """The command's response picture (conftest.nt33a_response: run once, shared with test_plot_expected)."""
+    assert (nt33a_response.ran.stdout, nt33a_response.ran.stderr) == ("", "")
+    assert_valid_picture(nt33a_response.picture)  # the response as PNG (as PDF and SVG: the slow tier)
+    fig, motions = nt33a_response.figure, nt33a_response.drawn
     assert len(motions) == 2 and len(fig.axes) == 8  # longitudinal and lateral, four states each
     for motion in motions:
         x = motion["responses"]

@@ -37,10 +37,8 @@ def _trim(path):
 # --- free responses ---------------------------------------------------------------------------------------------
 
 
-def test_response_starts_from_the_documented_physical_disturbance(run_cli, tmp_path, drawn):
-    result = run_cli("plot", "--kind", "response", NT33A, "-o", tmp_path / "response.png")
-    assert result.exit_code == 0, result.stderr
-    fig, motions = drawn[0]
+def test_response_starts_from_the_documented_physical_disturbance(nt33a_response):
+    fig, motions = nt33a_response.figure, nt33a_response.drawn
     V, alpha0 = _trim(NT33A)
     expected = {"u": 1.0, "v": 1.0, "q": 1.0, "p": 1.0, "r": 1.0, "theta": 1.0, "phi": 1.0}
     expected["w"] = V * V / (V * math.cos(alpha0)) * math.pi / 180  # 1 deg of alpha at constant U0 [ft/s]

@@ -258,13 +258,14 @@ PICTURE_KINDS = [
 ]
 
 
-# Every kind as PNG and the pole map in every suffix in the default run; the other kinds as SVG and PDF in the slow
-# tier (test_plot_cli also writes every kind as PNG and PDF through the command in the default run).
+# Every kind but the response as PNG and the pole map in every suffix in the default run; the other cases in the
+# slow tier (a response picture is seconds of work: the default run writes it as PNG through the command,
+# conftest.nt33a_response; test_plot_cli writes the other kinds as PNG and PDF through the command).
 @pytest.mark.parametrize(
     "kind, options, suffix",
     [
         (kind, options, suffix)
-        if kind == "poles" or suffix == ".png"
+        if kind == "poles" or (suffix == ".png" and kind != "response")
         else pytest.param(kind, options, suffix, marks=pytest.mark.slow)
         for kind, options in PICTURE_KINDS
         for suffix in (".png", ".svg", ".pdf")

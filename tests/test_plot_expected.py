@@ -217,8 +217,17 @@ def test_dutch_roll_shape_from_numpy_eigenvectors(run_cli, tmp_path, drawn):
 # --- the Monte Carlo cloud and the lateral map -------------------------------------------------------------------
 
 
-def test_cloud_legend_keys_are_visible(run_cli, tmp_path, drawn):
-    result = run_cli("plot", AIRCRAFT / "navion-uncertain.yaml", "-o", tmp_path / "cloud.png")
+@pytest.mark.parametrize("samples", [400, pytest.param(None, marks=pytest.mark.slow)], ids=["400", "shipped"])
+def test_cloud_legend_keys_are_visible(run_cli, tmp_path, drawn, samples):
+    """The shipped uncertain Navion (10 000 samples, seconds of drawing: the slow tier), and the same file with
+    400 samples, whose legend is drawn the same way."""
+    path = AIRCRAFT / "navion-uncertain.yaml"
+    if samples is not None:
+        text = path.read_text()
+        assert "      samples: 10000\n" in text
+        path = tmp_path / "navion-uncertain.yaml"
+        path.write_text(text.replace("      samples: 10000\n", f"      samples: {samples}\n"))
+    result = run_cli("plot", path, "-o", tmp_path / "cloud.png")
     assert result.exit_code == 0, result.stderr
     fig, (cloud,) = drawn[0]
     collections = cloud["collections"]

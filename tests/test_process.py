@@ -24,13 +24,15 @@ from tests.conftest import ROOT, run_command
 ENV = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "COLUMNS": "100"}
 SCRIPT = Path(sys.executable).with_name("stabcheck")  # the console script pip installs beside the interpreter
 
+# A process start is about a second of CPU: one case of each exit code in the default run, the others slow.
+SLOW = pytest.mark.slow
 CASES = [
-    pytest.param(["aircraft/boeing-747-cruise.yaml"], 0, id="table-passes"),
+    pytest.param(["aircraft/boeing-747-cruise.yaml"], 0, id="table-passes", marks=SLOW),
     pytest.param(["--format", "json", "aircraft/navion.yaml"], 0, id="json-passes"),
     pytest.param(["aircraft/failing-spiral-divergence.yaml"], 1, id="table-fails"),
-    pytest.param(["--format", "github", "aircraft/failing-short-period-pio.yaml"], 1, id="github-fails"),
+    pytest.param(["--format", "github", "aircraft/failing-short-period-pio.yaml"], 1, id="github-fails", marks=SLOW),
     pytest.param(["aircraft/no-such-file.yaml"], 2, id="missing-file"),
-    pytest.param(["--format", "nope", "aircraft/navion.yaml"], 2, id="usage-error"),
+    pytest.param(["--format", "nope", "aircraft/navion.yaml"], 2, id="usage-error", marks=SLOW),
 ]
 
 

@@ -34,6 +34,14 @@ WRITERS = [
     ("export", "out.mat"),
     ("export --format python", "out.py"),
 ]
+# The picture as SVG goes through the same writer as the PNG, after seconds of drawing: its cases are slow.
+SLOW_WRITERS = {("plot", "out.svg")}
+
+
+def writer_cases(extra=None) -> list:
+    """WRITERS as parameters (each with ``extra``'s item when given), those of SLOW_WRITERS marked slow."""
+    cases = [(*w, e) for w, e in zip(WRITERS, extra, strict=True)] if extra is not None else WRITERS
+    return [pytest.param(*c, marks=pytest.mark.slow) if c[:2] in SLOW_WRITERS else c for c in cases]
 
 
 def command(kind: str, target) -> list[str]:
@@ -41,7 +49,7 @@ def command(kind: str, target) -> list[str]:
     return [*kind.split(), str(NAVION), *steps, "-o", str(target)]
 
 
-@pytest.mark.parametrize(("kind", "name"), WRITERS)
+@pytest.mark.parametrize(("kind", "name"), writer_cases())
 def test_a_fifo_target_is_refused_at_once(tmp_path, run_cli, kind, name):
     """In-process under a time limit (conftest.within): a write that blocked on the FIFO fails the test
     instead of hanging the suite."""
@@ -54,7 +62,7 @@ def test_a_fifo_target_is_refused_at_once(tmp_path, run_cli, kind, name):
     assert "Traceback" not in result.stderr and leftovers(tmp_path) == []
 
 
-@pytest.mark.parametrize(("kind", "name"), WRITERS)
+@pytest.mark.parametrize(("kind", "name"), writer_cases())
 def test_a_symbolic_link_target_leaves_the_file_it_points_to_untouched(tmp_path, run_cli, kind, name):
     victim = tmp_path / "victim.txt"
     victim.write_text("precious\n")
@@ -79,9 +87,7 @@ def test_an_input_file_is_never_the_target_even_by_a_hard_link(tmp_path, run_cli
     assert source.read_text() == NAVION.read_text() and os.path.samefile(source, hard)
 
 
-@pytest.mark.parametrize(
-    ("kind", "name", "folder"), [(*w, f) for w, f in zip(WRITERS, ["file.txt", "missing"] * 3, strict=True)]
-)
+@pytest.mark.parametrize(("kind", "name", "folder"), writer_cases(["file.txt", "missing"] * 3))
 def test_a_folder_that_cannot_hold_the_file_is_exit_2_with_the_path(tmp_path, run_cli, kind, name, folder):
     """As root chmod stops nothing: the folder is a regular file (ENOTDIR), or missing."""
     (tmp_path / "file.txt").write_text("x\n")
@@ -93,7 +99,7 @@ def test_a_folder_that_cannot_hold_the_file_is_exit_2_with_the_path(tmp_path, ru
 
 
 @pytest.mark.skipif(os.geteuid() == 0, reason="root writes into a read-only folder; the ENOTDIR case covers root")
-@pytest.mark.parametrize(("kind", "name"), WRITERS)
+@pytest.mark.parametrize(("kind", "name"), writer_cases())
 def test_a_read_only_folder_is_exit_2_with_the_path(tmp_path, run_cli, kind, name):
     folder = tmp_path / "ro"
     folder.mkdir()

@@ -37,10 +37,8 @@ def _trim(path):
 # --- free responses ---------------------------------------------------------------------------------------------
 
 
-def test_response_starts_from_the_documented_physical_disturbance(run_cli, tmp_path, drawn):
-    result = run_cli("plot", "--kind", "response", NT33A, "-o", tmp_path / "response.png")
-    assert result.exit_code == 0, result.stderr
-    fig, motions = drawn[0]
+def test_response_starts_from_the_documented_physical_disturbance(nt33a_response):
+    fig, motions = nt33a_response.figure, nt33a_response.drawn
     V, alpha0 = _trim(NT33A)
     expected = {"u": 1.0, "v": 1.0, "q": 1.0, "p": 1.0, "r": 1.0, "theta": 1.0, "phi": 1.0}
     expected["w"] = V * V / (V * math.cos(alpha0)) * math.pi / 180  # 1 deg of alpha at constant U0 [ft/s]
@@ -219,8 +217,17 @@ def test_dutch_roll_shape_from_numpy_eigenvectors(run_cli, tmp_path, drawn):
 # --- the Monte Carlo cloud and the lateral map -------------------------------------------------------------------
 
 
-def test_cloud_legend_keys_are_visible(run_cli, tmp_path, drawn):
-    result = run_cli("plot", AIRCRAFT / "navion-uncertain.yaml", "-o", tmp_path / "cloud.png")
+@pytest.mark.parametrize("samples", [400, pytest.param(None, marks=pytest.mark.slow)], ids=["400", "shipped"])
+def test_cloud_legend_keys_are_visible(run_cli, tmp_path, drawn, samples):
+    """The shipped uncertain Navion (10 000 samples, seconds of drawing: the slow tier), and the same file with
+    400 samples, whose legend is drawn the same way."""
+    path = AIRCRAFT / "navion-uncertain.yaml"
+    if samples is not None:
+        text = path.read_text()
+        assert "      samples: 10000\n" in text
+        path = tmp_path / "navion-uncertain.yaml"
+        path.write_text(text.replace("      samples: 10000\n", f"      samples: {samples}\n"))
+    result = run_cli("plot", path, "-o", tmp_path / "cloud.png")
     assert result.exit_code == 0, result.stderr
     fig, (cloud,) = drawn[0]
     collections = cloud["collections"]

@@ -4,8 +4,9 @@ run_command, which calls the same ``stabcheck.cli.main``) gives, so the in-proce
 what only a process shows: an ASCII-only stdout (PYTHONIOENCODING=ascii) still gets the report's UTF-8.
 
 The other process-level tests stay beside what they test: a closed pipe and Ctrl-C (test_gate_cli), SIGTERM
-and a file-size limit during a write, FIFO targets (test_attacks_writers), a FIFO input (test_bad_inputs),
-what a run or an import loads (test_stack, test_api, test_plots), matplotlib hidden (test_plot_cli_no_matplotlib).
+and a file-size limit during a write (test_attacks_writers), what a run or an import loads (test_stack,
+test_api, test_plots), matplotlib hidden (test_plot_cli_no_matplotlib). A FIFO target or input runs in-process
+under a time limit (conftest.within), which fails a run that would block instead of hanging the suite.
 """
 
 from __future__ import annotations
@@ -23,13 +24,15 @@ from tests.conftest import ROOT, run_command
 ENV = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "COLUMNS": "100"}
 SCRIPT = Path(sys.executable).with_name("stabcheck")  # the console script pip installs beside the interpreter
 
+# A process start is about a second of CPU: one case of each exit code in the default run, the others slow.
+SLOW = pytest.mark.slow
 CASES = [
-    pytest.param(["aircraft/boeing-747-cruise.yaml"], 0, id="table-passes"),
+    pytest.param(["aircraft/boeing-747-cruise.yaml"], 0, id="table-passes", marks=SLOW),
     pytest.param(["--format", "json", "aircraft/navion.yaml"], 0, id="json-passes"),
     pytest.param(["aircraft/failing-spiral-divergence.yaml"], 1, id="table-fails"),
-    pytest.param(["--format", "github", "aircraft/failing-short-period-pio.yaml"], 1, id="github-fails"),
+    pytest.param(["--format", "github", "aircraft/failing-short-period-pio.yaml"], 1, id="github-fails", marks=SLOW),
     pytest.param(["aircraft/no-such-file.yaml"], 2, id="missing-file"),
-    pytest.param(["--format", "nope", "aircraft/navion.yaml"], 2, id="usage-error"),
+    pytest.param(["--format", "nope", "aircraft/navion.yaml"], 2, id="usage-error", marks=SLOW),
 ]
 
 

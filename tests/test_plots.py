@@ -227,6 +227,20 @@ def test_free_response_is_the_exact_solution():
     assert x[0] == pytest.approx(np.eye(2))
 
 
+def test_free_response_on_a_long_even_grid_equals_expm_at_each_time():
+    """The pictures' grid (np.linspace from 0): one step's transition raised to the k-th power, held against
+    scipy's expm(A t) computed at each time on its own, on a long span and on a divergent motion."""
+    from scipy.linalg import expm
+
+    for path in (ROOT / "aircraft" / "nt33a-approach.yaml", ROOT / "aircraft" / "failing-spiral-divergence.yaml"):
+        for A, _ in responses.motion_matrices(load_file(path).conditions[0]).values():
+            t = np.linspace(0.0, 250.0, 2001)
+            x = responses.free_response(A, t)
+            for k in (1, 7, 700, 2000):
+                direct = expm(A * t[k])
+                assert x[k] == pytest.approx(direct, rel=1e-9, abs=1e-12 * np.abs(direct).max())
+
+
 def test_time_span_follows_the_slowest_mode():
     # slowest |sigma| = 0.05: 4 time constants 80 s, 3 periods 3 (2 pi / 0.2) = 94.2 s.
     roots = [-0.5, complex(-0.05, 0.2), complex(-0.05, -0.2)]

@@ -97,13 +97,24 @@ def time_span(
 def free_response(A, t) -> np.ndarray:
     """x(t) for x(0) = each unit vector: array (len(t), n, n), [k, i, j] = state i at t[k] after a unit state j.
 
-    x(t) = expm(A t) x0 (the exact solution of x' = A x); scipy.linalg.expm on the stack of A t.
+    x(t) = expm(A t) x0 (the exact solution of x' = A x). On an even grid from 0 (the pictures' np.linspace)
+    the transition over one step, expm(A h), is computed once and x(t_k) = expm(A h)^k x0 by k products (exact
+    to rounding; expm of every A t_k separately cost seconds on a long span, each scaled and squared anew);
+    otherwise scipy.linalg.expm on the stack of A t.
     """
     from scipy.linalg import expm
 
     A = np.asarray(A, float)
     t = np.asarray(t, float)
-    return expm(A[None, :, :] * t[:, None, None])
+    steps = np.diff(t)
+    if t.size < 3 or t[0] != 0.0 or not np.allclose(steps, steps[0], rtol=1e-9, atol=0.0):
+        return expm(A[None, :, :] * t[:, None, None])
+    step = expm(A * steps[0])
+    out = np.empty((t.size, *A.shape))
+    out[0] = np.eye(A.shape[0])
+    for k in range(1, t.size):
+        out[k] = out[k - 1] @ step
+    return out
 
 
 def draw_responses(axes, A, states, units: dict, t, V: float, U0: float | None = None) -> dict:

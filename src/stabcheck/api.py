@@ -70,6 +70,8 @@ def check(
     jobs: int = 1,
     no_config: bool = False,
     strict: bool = False,
+    stream: bool = False,
+    listed: bool = False,
 ) -> Report:
     """Check files (or folders of them) as ``stabcheck FILE...`` does and return the Report.
 
@@ -83,14 +85,17 @@ def check(
     a grid point is below ``min_probability`` fails (--min-probability); ``progress``
     (envelope.run.Progress) is told of the work done; ``jobs`` processes share the conditions' chunks (0:
     every core; the command's --jobs); ``strict``: a warning (plausibility, signs) fails the gate, exit code
-    1 (--strict). Raises config.ConfigError for a configuration that
+    1 (--strict); ``stream``: the grid points of swept and uncertain conditions are computed as a report reads them
+    and not kept (envelope.options.EnvelopeOptions.stream; the report must be written before ``progress`` is
+    stopped, by the caller); ``listed``: the report will list every grid point, so a file with more than
+    envelope.options.MAX_LISTED_POINTS is an error. Raises config.ConfigError for a configuration that
     cannot be used, ValueError for a ``min_probability`` outside [0, 1].
     """
     from stabcheck.envelope.options import EnvelopeOptions
 
     if not 0.0 <= min_probability <= 1.0:
         raise ValueError(f"min_probability must be between 0 and 1, found {min_probability}")
-    options = EnvelopeOptions(worst_case, float(min_probability), progress)
+    options = EnvelopeOptions(worst_case, float(min_probability), progress, stream, listed)
     names = [str(p) for p in paths]
     if isinstance(config, Configurations):
         configurations = config

@@ -207,7 +207,8 @@ def check_walk(
 
     All files are loaded first, so the run's size (grid points x samples, docs/envelopes.md §5) and its memory
     (envelope.options.memory_needed) are checked before any work: over the limit or beyond the memory available,
-    every file with a sweep or uncertainty is an error."""
+    every file with a sweep or uncertainty is an error; so is a file of more grid points than a report listing every
+    one takes (envelope.options.over_listing), when ``envelope_options.listed``."""
     loaded: list = []
     for entry in walk.entries:
         name = STDIN_NAME if entry.path == STDIN else entry.path
@@ -228,8 +229,9 @@ def check_walk(
         from stabcheck.envelope import options as sizes
 
         if swept:
+            streamed = bool(getattr(envelope_options, "stream", False))
             too_many = sizes.over_limit(sizes.run_size(aircraft)) or sizes.over_memory(
-                sizes.memory_needed(aircraft), sizes.memory_available()
+                sizes.memory_needed(aircraft, streamed), sizes.memory_available()
             )
         if progress is not None and not too_many:
             progress.start(sizes.run_size(aircraft))
@@ -245,6 +247,9 @@ def check_walk(
                 results.append(FileResult(name, crash=item, config_files=applied))
             elif too_many and any(c.envelope is not None for c in item.conditions):
                 results.append(FileResult(name, error=InputError(name, [Problem(too_many)]), config_files=applied))
+            elif swept and getattr(envelope_options, "listed", False) and sizes.over_listing(item):
+                problem = Problem(sizes.over_listing(item) or "")
+                results.append(FileResult(name, error=InputError(name, [problem]), config_files=applied))
             else:
                 try:
                     results.append(
@@ -253,8 +258,8 @@ def check_walk(
                 except Exception as exc:
                     results.append(FileResult(name, crash=_crash(exc), config_files=applied))
     finally:
-        if progress is not None and not too_many:
-            progress.stop()
+        if progress is not None and not too_many and not getattr(envelope_options, "stream", False):
+            progress.stop()  # streamed grid points are made as the report is written: the caller stops it then
     return Report(tuple(results), (config.profile if config else profile), walk.skipped, walk.excluded)
 
 

@@ -216,8 +216,14 @@ def _tell_problems(report, strict: bool) -> None:
             "for the motions the rules judge); that is not a pass",
             err=True,
         )
+    if strict:
+        _tell_strict(report)
+
+
+def _tell_strict(report) -> None:
+    """On stderr: the warnings that fail the gate under --strict, when nothing else fails it."""
     warned = sum(r.warnings for r in report.files)
-    if strict and warned and all(r.passed for r in report.files) and report.evaluated:
+    if warned and all(r.passed for r in report.files) and report.evaluated:
         echo(f"stabcheck: --strict: {warned} warning{'s fail' if warned > 1 else ' fails'} the gate (exit 1)", err=True)
 
 
@@ -243,14 +249,17 @@ def run_check(
 ) -> int:
     from stabcheck.api import check
     from stabcheck.config import ConfigError, Configurations
-    from stabcheck.io.safe_files import write_atomic
-    from stabcheck.report import BINARY_FORMATS, RenderOptions, write_report
+    from stabcheck.report import BINARY_FORMATS, STREAMED_FORMATS, RenderOptions
     from stabcheck.report.progress import ProgressBar
 
     if output_format in BINARY_FORMATS and not _can_write_binary(output_format, output):
         return EXIT_USAGE
 
     configurations = Configurations(config_file, no_config, profile, required_level)
+    # a sweep's grid points are handed to these reports as they are made, never all held (docs/envelopes.md §5);
+    # the others list every point, so they keep them, up to envelope.options.MAX_LISTED_POINTS in a file
+    stream = output_format in STREAMED_FORMATS and not all_points
+    progress = ProgressBar(sys.stderr)
     try:  # each file's configuration is read and validated before any aircraft is analysed
         report = check(
             paths,
@@ -260,9 +269,11 @@ def run_check(
             exclude=exclude,
             worst_case=worst_case,
             min_probability=min_probability,
-            progress=ProgressBar(sys.stderr),
+            progress=progress,
             jobs=jobs,
             strict=strict,
+            stream=stream,
+            listed=not stream,
         )
     except ConfigError as exc:
         echo(f"stabcheck: configuration error:\n{exc}", err=True)
@@ -272,12 +283,15 @@ def run_check(
         if (config.profile, tuple(config.rules)) not in seen:
             seen.add((config.profile, tuple(config.rules)))
             warn_unused_options(config, aircraft_class=aircraft_class, category=category, required_level=required_level)
-    _tell_problems(report, strict)
+    _tell_problems(report, strict and not stream)  # with stream, what --strict fails is told once the points are made
     if output is not None:
         clash = same_file(output, [r.path for r in report.files])
         if clash:
+            progress.stop()
             echo(f"stabcheck: not writing the report to {output}: it is one of the files being checked", err=True)
             return EXIT_USAGE
+    if stream and output_format == "table":
+        _make_summaries(report, progress)
     console = None
     if output is None and output_format == "table" and _writes_utf8(sys.stdout):
         from rich.console import Console
@@ -301,18 +315,44 @@ def run_check(
         transfer=transfer,
         all_points=all_points,
     )
-    if output is None:
-        write_report(output_format, report.files, options, lambda piece: echo(piece, nl=False))
-        return report.exit_code
+    code = _write(output_format, output, report, options, progress)
+    if stream and strict:
+        _tell_strict(report)
+    return code
+
+
+def _make_summaries(report, progress) -> None:
+    """Every streamed envelope's summary made now (its grid points computed and dropped) with the progress bar shown,
+    and the bar stopped, before the table is printed."""
+    for result in report.files:
+        for cond in result.conditions:
+            if cond.envelope is not None:
+                cond.envelope.summary  # noqa: B018 (made now)
+    progress.stop()
+
+
+def _write(output_format, output, report, options, progress) -> int:
+    """The report written to stdout or (atomically) to ``output``; streamed grid points are made meanwhile, and the
+    progress bar stopped after. The exit code, or EXIT_USAGE when ``output`` cannot be written."""
+    from stabcheck.io.safe_files import write_atomic
+    from stabcheck.report import BINARY_FORMATS, write_report
+
     try:
-        write_atomic(
-            output,
-            lambda sink: write_report(output_format, report.files, options, sink),
-            binary=output_format in BINARY_FORMATS,
-        )
+        if output is None:
+            write_report(output_format, report.files, options, lambda piece: echo(piece, nl=False))
+        else:
+            write_atomic(
+                output,
+                lambda sink: write_report(output_format, report.files, options, sink),
+                binary=output_format in BINARY_FORMATS,
+            )
     except OSError as exc:
+        if output is None:
+            raise
         echo(f"stabcheck: cannot write the report to {output}: {exc.strerror or exc}", err=True)
         return EXIT_USAGE
+    finally:
+        progress.stop()
     return report.exit_code
 
 

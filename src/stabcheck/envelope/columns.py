@@ -8,10 +8,11 @@ envelope.results.PointResult (modes, and checks with their messages) only when a
 for bit.
 
 Memory: a GridColumns keeps what the arrays' readers need (the verdicts, the naming codes, each mode's
-characteristics: about 1 kB per point) and the points' ConditionStack, not the analysis (eigenvectors,
-every reading's cost, non-dimensional parameters: about 6 kB per point). ``point(i)`` checks the chunk
-again (the analysis is deterministic and each row independent of the others: tests/test_stack.py),
-keeps it until ``release()``, and builds the point from it.
+characteristics: about 1 kB per point) and the points' ConditionStack; the analysis (eigenvectors,
+every reading's cost, non-dimensional parameters: about 6 kB per point) is kept from its construction only until
+``release()`` (envelope.results.Points releases each part once its summary is counted, or once a report has
+written it). ``point(i)`` after that checks the chunk again (the analysis is deterministic and each row independent
+of the others: tests/test_stack.py), keeps it until ``release()``, and builds the point from it.
 """
 
 from __future__ import annotations
@@ -86,6 +87,7 @@ class GridColumns:
             self.checks = reported(checked.verdicts)
             self._tables = _mode_tables(sa)
             self._again = (sa.stack, checked.config, checked.grading)
+            self._checked = checked  # kept until release(): the points read before it are built without a new check
         self.ok = self.row >= 0  # points with modes and checks
         self._verdicts: list | None = None
         self._levels: list | None = None

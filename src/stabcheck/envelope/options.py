@@ -17,6 +17,13 @@ DEFAULT_MIN_PROBABILITY = 0.95
 # points: 37.4 kB a point; 42.8 kB at the shipped 84), Python 3.11, numpy 2, rounded up. Monte Carlo samples are
 # evaluated in chunks and not kept, so they add no memory per sample.
 BYTES_PER_GRID_POINT = 45_000
+# Memory a streamed run (EnvelopeOptions.stream: CSV, JSON, Parquet, the summary table) needs at most, whatever its
+# grid: one chunk of grid points in flight and the summaries (envelope.results.Summary); the peak RSS of a
+# 10^6-point Navion sweep written as CSV or Parquet, rounded up (tests/test_envelope_stream.py).
+STREAMED_BYTES = 500_000_000
+# Grid points a report that lists every one (JUnit, GitHub annotations, HTML, the table with --all-points) takes in
+# one file: those points are kept until the report is written (BYTES_PER_GRID_POINT each).
+MAX_LISTED_POINTS = 100_000
 
 
 class Progress(Protocol):
@@ -39,11 +46,17 @@ def seconds_left(evaluations_per_point: int, seconds_per_evaluation: float, poin
 class EnvelopeOptions:
     """``worst_case``: search the uncertainty box per rule; ``min_probability``: the least P(pass) of a rule
     that passes [0, 1]; ``progress``: told of the work done (None: nothing is reported) and, when it has a
-    ``remaining(seconds)`` method, of the worst-case search's estimated time left (``seconds_left``)."""
+    ``remaining(seconds)`` method, of the worst-case search's estimated time left (``seconds_left``); ``stream``:
+    the grid points are computed as the report writes them and not kept (envelope.results.Points), so a run holds
+    one chunk of them at a time, else they are all computed first and kept; ``listed``: the report lists every
+    grid point (JUnit, GitHub, HTML, the table with --all-points), so a grid of more than MAX_LISTED_POINTS is
+    refused before any work (over_listing)."""
 
     worst_case: bool = False
     min_probability: float = DEFAULT_MIN_PROBABILITY
     progress: Progress | None = None
+    stream: bool = False
+    listed: bool = False
 
 
 def conditions_of(condition) -> int:
@@ -80,9 +93,24 @@ def grid_points(condition) -> int:
     return source.envelope.sweep.size
 
 
-def memory_needed(aircraft_list) -> int:
-    """Bytes a whole run is estimated to hold: its grid points x BYTES_PER_GRID_POINT."""
-    return BYTES_PER_GRID_POINT * sum(grid_points(c) for aircraft in aircraft_list for c in aircraft.conditions)
+def memory_needed(aircraft_list, stream: bool = False) -> int:
+    """Bytes a whole run is estimated to hold: its grid points x BYTES_PER_GRID_POINT, or when the grid points are
+    streamed (EnvelopeOptions.stream) STREAMED_BYTES at most."""
+    kept = BYTES_PER_GRID_POINT * sum(grid_points(c) for aircraft in aircraft_list for c in aircraft.conditions)
+    return min(kept, STREAMED_BYTES) if stream else kept
+
+
+def over_listing(aircraft) -> str | None:
+    """Why the conditions of one aircraft file are too many grid points for a report that lists every point, or
+    None."""
+    points = sum(grid_points(c) for c in aircraft.conditions if c.envelope is not None)
+    if points <= MAX_LISTED_POINTS:
+        return None
+    return (
+        f"{points} grid points are too many for a report that lists every one (at most {MAX_LISTED_POINTS}: "
+        "--format junit, github or html, the table with --all-points); write --format csv, json or parquet, or "
+        "the summary table, which take any number"
+    )
 
 
 def memory_available() -> int | None:

@@ -17,7 +17,7 @@ Decisions:
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -155,14 +155,121 @@ class PointList:
         return out
 
 
+FIRST_FAILING = 10  # failing grid points an envelope's summary keeps, the first in grid order (the table lists them)
+
+
+class Summary:
+    """What the reports and the exit code read of a whole envelope, accumulated part by part in grid order (``add``)
+    while the points themselves are handed on (docs/envelopes.md §5): how many points failed and the first
+    FIRST_FAILING of them, the first point, per rule the point of least nominal margin and the point of least
+    P(pass), the rules checked, the redrawn samples. Its size does not grow with the grid."""
+
+    def __init__(self) -> None:
+        self.count = 0
+        self.failed = 0
+        self.first: PointResult | None = None
+        self.first_failing: list[PointResult] = []
+        self.redrawn = 0
+        self.rule_ids: dict = {}
+        self._worst: dict = {}  # rule -> (key, point): the least nominal margin, the first of equal keys
+        self._least: dict = {}  # rule -> (p, point): the least P(pass), the first of equal P
+
+    def add(self, part) -> None:
+        """Count one part (envelope.results.PointList or envelope.columns.GridColumns), the next in grid order."""
+        if self.count == 0 and len(part):
+            self.first = part.point(0)
+        self.count += len(part)
+        where = np.flatnonzero(~part.passed())
+        self.failed += len(where)
+        wanted = FIRST_FAILING - len(self.first_failing)
+        self.first_failing += [part.point(int(i)) for i in where[:wanted]]
+        self.rule_ids.update(dict.fromkeys(part.rule_ids))
+        for rule, (key, i) in part.worst_points().items():
+            best = self._worst.get(rule)
+            if best is None or key < best[0]:
+                self._worst[rule] = (key, part.point(i))
+        for point in getattr(part, "points", ()):  # a PointList: the points with uncertainty
+            self.redrawn += point.redrawn
+            for rule, probability in point.probability.items():
+                p = probability.p
+                if p is not None and (rule not in self._least or p < self._least[rule][0]):
+                    self._least[rule] = (p, point)
+
+    @property
+    def passed(self) -> bool:
+        return self.failed == 0
+
+    def worst_points(self) -> dict:
+        """rule -> (point, its check): EnvelopeResult.worst_points."""
+        return {rule: (point, point.check(rule)) for rule, (_, point) in self._worst.items()}
+
+    def least_probabilities(self) -> list:
+        """(point, rule) per rule with the least P(pass), rules in the order first met; rules no sample evaluated
+        are left out."""
+        return [(point, rule) for rule, (_, point) in self._least.items()]
+
+
 class Points(Sequence):
     """Every grid point of an envelope in grid order, over parts (PointList, envelope.columns.GridColumns): a
-    GridColumns point is built as a PointResult when read."""
+    GridColumns point is built as a PointResult when read.
 
-    def __init__(self, parts=()):
-        self.parts = tuple(p if hasattr(p, "point") else PointList(p) for p in parts)
+    ``stream``: the parts as an iterator (envelope.run makes them as it computes them); each is counted in
+    ``summary`` as it passes. Kept (``keep``, the default), they are all read at once and held; else they are
+    handed out once by ``stream_parts()`` and not held (a report writes them as they come, docs/envelopes.md §5),
+    and ``summary`` reads the rest of them when it is asked first. ``count``: the number of grid points, known
+    before they are computed."""
+
+    def __init__(self, parts=(), stream=None, count: int | None = None, keep: bool = True):
+        self._summary = Summary()
+        self._stream: Iterator | None = None
+        self._parts: tuple | None = None
+        self._count = count
+        if stream is not None and keep:
+            self._parts = tuple(self._counted(stream))
+        elif stream is not None:
+            self._stream = self._counted(stream)
+        else:
+            self._parts = tuple(p if hasattr(p, "point") else PointList(p) for p in parts)
+            for part in self._parts:
+                self._summary.add(part)
+                part.release()
+
+    def _counted(self, stream):
+        for part in stream:
+            self._summary.add(part)
+            yield part
+            part.release()
+
+    @property
+    def parts(self) -> tuple:
+        """Every part, held (a stream not yet read is read whole now)."""
+        if self._parts is None:
+            if self._stream is None:
+                raise RuntimeError("the grid points were handed out once already and not kept")
+            self._parts, self._stream = tuple(self._stream), None
+        return self._parts
+
+    def stream_parts(self):
+        """Each part once in grid order: the held parts, or the stream's parts as they are made (not held)."""
+        if self._parts is not None:
+            yield from self._parts
+            return
+        stream, self._stream = self._stream, None
+        if stream is None:
+            raise RuntimeError("the grid points were handed out once already and not kept")
+        yield from stream
+
+    @property
+    def summary(self) -> Summary:
+        """The Summary of every part (the parts of a stream not yet handed out are made now, and not held)."""
+        if self._stream is not None and self._parts is None:
+            for _ in self.stream_parts():
+                pass
+        return self._summary
 
     def __len__(self) -> int:
+        if self._count is not None:
+            return self._count
         return sum(len(p) for p in self.parts)
 
     def __iter__(self):
@@ -219,11 +326,16 @@ class EnvelopeResult:
             object.__setattr__(self, "points", Points([self.points]))
 
     @property
+    def summary(self) -> Summary:
+        return self.points.summary
+
+    @property
     def passed(self) -> bool:
-        return all(part.passed().all() for part in self.points.parts)
+        return self.summary.passed
 
     @property
     def failed_points(self) -> list[PointResult]:
+        """Every failing grid point (the points are kept: Points.parts)."""
         out = []
         for part in self.points.parts:
             out += [part.point(int(i)) for i in np.flatnonzero(~part.passed())]
@@ -233,22 +345,10 @@ class EnvelopeResult:
     @property
     def rules(self) -> list[str]:
         """Every rule checked at some point, in the order checked."""
-        return list(dict.fromkeys(rule for part in self.points.parts for rule in part.rule_ids))
+        return list(self.summary.rule_ids)
 
     def worst_points(self) -> dict:
         """Per rule, (the grid point, its check) with the least nominal margin; a failed check without a margin
         is worst of all (the first such point). Rules never evaluated and checks without margins (passing) are
         left out; rules in the order first judged."""
-        out: dict = {}
-        for part in self.points.parts:
-            for rule, (key, i) in part.worst_points().items():
-                best = out.get(rule)
-                if best is None or key < best[0]:
-                    out[rule] = (key, part, i)
-        found = {}
-        for rule, (_, part, i) in out.items():
-            point = part.point(i)
-            found[rule] = (point, point.check(rule))
-        for part in self.points.parts:
-            part.release()
-        return found
+        return self.summary.worst_points()

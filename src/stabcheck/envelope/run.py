@@ -58,19 +58,41 @@ SEARCH_POPULATION = 10  # members per parameter
 
 def evaluate_envelope(filename: str, condition, config, grading, options: EnvelopeOptions | None = None):
     """Every grid point of ``condition`` (a FlightCondition with ``envelope``), with its Monte Carlo and worst
-    case when the condition is uncertain: an EnvelopeResult."""
+    case when the condition is uncertain: an EnvelopeResult. With ``options.stream`` its points are computed
+    only as a report reads them, part by part, and not kept (envelope.results.Points); else all now, and kept."""
     options = options or EnvelopeOptions()
+    source = condition.envelope
+    sweep, uncertainty = source.envelope.sweep, source.envelope.uncertainty
+    size = sweep.size if sweep else 1
+    parts = grid_parts(condition, config, grading, options)
+    parameters = uncertainty.names if uncertainty else ()
+    return EnvelopeResult(
+        tuple((a.path, a.values) for a in sweep.axes) if sweep else (),
+        parameters,
+        uncertainty.samples if uncertainty else 0,
+        uncertainty.seed if uncertainty else 0,
+        Points(stream=parts, count=size, keep=not options.stream),
+        source.warning,
+        options.min_probability,
+        options.worst_case,
+        _off_grid(source, sweep),
+    )
+
+
+def grid_parts(condition, config, grading, options: EnvelopeOptions):
+    """The grid points of ``condition`` in grid order, CHUNK at a time, each chunk computed when it is asked for:
+    an envelope.columns.GridColumns without uncertainty, else an envelope.results.PointList of the points with
+    their Monte Carlo (and worst case)."""
     source = condition.envelope
     sweep, uncertainty = source.envelope.sweep, source.envelope.uncertainty
     swept = sweep.names if sweep else ()
     size = sweep.size if sweep else 1
-    parts: list = []
     clock = _SearchClock()
     for start in range(0, size, CHUNK):
         rows = grid_chunk(sweep, start, CHUNK) if sweep else np.zeros((1, 0))
         columns = _grid_columns(condition, swept, rows, config, grading, options)
         if uncertainty is None:
-            parts.append(columns)
+            yield columns
             continue
         records = []
         for i, row in enumerate(rows):
@@ -82,19 +104,8 @@ def evaluate_envelope(filename: str, condition, config, grading, options: Envelo
             )
             if options.worst_case:
                 clock.tell(options.progress, size - start - i - 1)
-        parts.append(PointList(records))
-    parameters = uncertainty.names if uncertainty else ()
-    return EnvelopeResult(
-        tuple((a.path, a.values) for a in sweep.axes) if sweep else (),
-        parameters,
-        uncertainty.samples if uncertainty else 0,
-        uncertainty.seed if uncertainty else 0,
-        Points(parts),
-        source.warning,
-        options.min_probability,
-        options.worst_case,
-        _off_grid(source, sweep),
-    )
+        columns.release()
+        yield PointList(records)
 
 
 def _off_grid(source, sweep) -> dict | None:

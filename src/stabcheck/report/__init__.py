@@ -22,6 +22,9 @@ FORMATS = {
     "csv": "stabcheck.report.csv_report",
     "parquet": "stabcheck.report.parquet_report",  # needs pyarrow (the arrow extra); bytes, to a file only
 }
+# the formats that read a swept condition's grid points once, as they are made (envelope.results.Points.stream_parts),
+# or only its summary (the table without --all-points): they take a grid of any size at flat memory
+STREAMED_FORMATS = frozenset({"table", "json", "csv", "parquet"})
 BINARY_FORMATS = frozenset({"parquet"})  # written as bytes: their module's sink takes bytes, never to a terminal
 
 

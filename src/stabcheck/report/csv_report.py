@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import csv
 import io
+import tempfile
 
 import numpy as np
 
@@ -27,8 +28,8 @@ from stabcheck.text_safety import spreadsheet_cell
 from stabcheck.vocabulary import ALL_MODE_NAMES
 
 HEAD = ("file", "aircraft", "condition", "point", "passed", "level", "problem", "failed_rules")
+PIECE = 1 << 20  # characters of text handed to the sink at a time, at least (write)
 QUANTITIES = ("natural_frequency", "damping_ratio", "period", "time_to_half", "time_to_double", "time_constant")
-PIECE = 1 << 20  # characters of text handed to the sink at a time (write)
 RULE_COLUMNS = ("passed", "margin", "p", "p_low", "p_high", "worst_margin", "worst_found_by")
 
 
@@ -56,7 +57,7 @@ def _groups(results):
             if envelope is None:
                 yield result, cond, None
             else:
-                for part in envelope.points.parts:
+                for part in envelope.points.stream_parts():
                     yield result, cond, part
 
 
@@ -108,20 +109,23 @@ def _records(cond, part):
         yield _point_record(part.point(i))
 
 
-def _header(groups) -> list[str]:
-    swept, rules, modes = {}, {}, {}
-    for _, cond, part in groups:
-        if cond is None:
-            continue
-        if _columnar(part):
-            swept.update(dict.fromkeys(part.names))
-            rules.update(dict.fromkeys(part.rule_ids))
-            modes.update(dict.fromkeys(part.mode_columns()))
-            continue
-        for record in _records(cond, part):
-            swept.update(dict.fromkeys(record["values"]))
-            rules.update(dict.fromkeys(c.rule for c in record["checks"]))
-            modes.update(dict.fromkeys(n for n in record["modes"]))
+def _names(group, swept: dict, rules: dict, modes: dict) -> None:
+    """Add the swept paths, rules and modes of a group of rows, in the order met, to ``swept``, ``rules``, ``modes``."""
+    _, cond, part = group
+    if cond is None:
+        return
+    if _columnar(part):
+        swept.update(dict.fromkeys(part.names))
+        rules.update(dict.fromkeys(part.rule_ids))
+        modes.update(dict.fromkeys(part.mode_columns()))
+        return
+    for record in _records(cond, part):
+        swept.update(dict.fromkeys(record["values"]))
+        rules.update(dict.fromkeys(c.rule for c in record["checks"]))
+        modes.update(dict.fromkeys(n for n in record["modes"]))
+
+
+def _header_of(swept, rules, modes) -> list[str]:
     mode_names = [m for m in ALL_MODE_NAMES if m in modes]
     return [
         *HEAD,
@@ -131,6 +135,15 @@ def _header(groups) -> list[str]:
         "p_all",
         "redrawn",
     ]
+
+
+def _header(groups) -> list[str]:
+    swept: dict = {}
+    rules: dict = {}
+    modes: dict = {}
+    for group in groups:
+        _names(group, swept, rules, modes)
+    return _header_of(swept, rules, modes)
 
 
 def _floats(values, where=None) -> list[str]:
@@ -186,18 +199,57 @@ def render(results) -> str:
 
 def write(results, sink) -> None:
     """The CSV text to ``sink``: the header, then the rows of each file, condition and part of a sweep."""
-    groups = list(_groups(results))
-    header = _header(groups)
+    with tempfile.TemporaryFile() as spool:
+        header, pieces, _ = spooled(results, spool)
+        buffer = io.StringIO()
+        csv.writer(buffer).writerow([spreadsheet_cell(h) for h in header])
+        held, size = [buffer.getvalue()], 0
+        for columns, text in pieces():
+            held.append(text if columns == header else _widened(text, columns, header))
+            size += len(held[-1])
+            if size > PIECE:
+                sink("".join(held))
+                held, size = [], 0
+        sink("".join(held))
+
+
+def spooled(results, spool):
+    """Every group's rows (_groups) written to the binary file ``spool`` as they are made, each with the columns of
+    its own group, since the header (every column of the run) is known only once every grid point is made:
+    (the header, a function giving for each group (its columns, its rows' CSV text) in order, the swept paths)."""
+    swept: dict = {}
+    rules: dict = {}
+    modes: dict = {}
+    spans = []
+    for group in _groups(results):
+        own: tuple = ({}, {}, {})
+        _names(group, *own)
+        for into, names in zip((swept, rules, modes), own, strict=True):
+            into.update(names)
+        columns = _header_of(*own)
+        buffer = io.StringIO()
+        _write_group(csv.writer(buffer), group, columns)
+        data = buffer.getvalue().encode("utf-8")
+        spool.write(data)
+        spans.append((columns, len(data)))
+
+    def pieces():
+        spool.seek(0)
+        for columns, size in spans:
+            yield columns, spool.read(size).decode("utf-8")
+
+    return _header_of(swept, rules, modes), pieces, tuple(swept)
+
+
+def _widened(text: str, columns: list[str], header: list[str]) -> str:
+    """CSV rows of ``columns`` rewritten as rows of ``header`` (a superset), empty in the columns they lack."""
+    where = {name: j for j, name in enumerate(columns)}
+    take = [where.get(name) for name in header]
     buffer = io.StringIO()
-    writer = csv.writer(buffer)  # the default "\r\n" terminator: a cell holding a lone CR is quoted too
-    writer.writerow([spreadsheet_cell(h) for h in header])
-    for group in groups:
-        _write_group(writer, group, header)
-        if buffer.tell() > PIECE:
-            sink(buffer.getvalue())
-            buffer.seek(0)
-            buffer.truncate()
-    sink(buffer.getvalue())
+    writer = csv.writer(buffer)
+    for row in csv.reader(io.StringIO(text, newline="")):
+        writer.writerow(["" if j is None else row[j] for j in take])
+    return buffer.getvalue()
 
 
 def write_rows(group, header: list[str], sink) -> None:

@@ -121,6 +121,7 @@ def check_dict(check) -> dict:
 
 
 def condition_dict(result, lazy: bool = False) -> dict:
+    """The record of one condition; a swept or uncertain one's ``passed`` follows its points (it needs them all)."""
     analysis = result.analysis
     c = analysis.condition
     unidentified = []
@@ -130,11 +131,12 @@ def condition_dict(result, lazy: bool = False) -> dict:
     out = _nominal_dict(result, analysis, c, unidentified)
     envelope = getattr(result, "envelope", None)
     if envelope is not None:
-        from stabcheck.report.points_json import envelope_dict
+        from stabcheck.report.points_json import envelope_dict, later
 
         out.update(envelope_dict(envelope, lazy))
         if envelope.warning:
             out["warnings"].append(envelope.warning)
+        out["passed"] = later(lazy, lambda: result.passed)
     return out
 
 
@@ -142,7 +144,7 @@ def _nominal_dict(result, analysis, c, unidentified) -> dict:
     return {
         "name": c.name,
         "line": c.line,
-        "passed": result.passed,
+        **({"passed": result.passed} if getattr(result, "envelope", None) is None else {}),
         "level": result.level,
         "flight": {
             "V": c.V,
@@ -233,28 +235,51 @@ def json_report(results, profile: str = "notes") -> dict:
 
 def document(results, profile: str = "notes", lazy: bool = False) -> dict:
     """The JSON document of docs/output.md §4.2 as a value, strings as the files and results give them; ``lazy``:
-    grid points as report.points_json.Items, built as they are written."""
+    grid points as report.points_json.Items, built as they are written. In a document with a swept or uncertain
+    condition, each file's ``passed`` follows its conditions and the document's follows its files: they need every
+    grid point (docs/output.md §4.2: the keys' order is not their meaning)."""
+    from stabcheck.report.points_json import later
+
+    swept = any(getattr(c, "envelope", None) is not None for r in results for c in r.conditions)
     files = []
     for r in results:
-        files.append(
-            {
-                "path": r.path,
-                "config": list(r.config_files),
-                "aircraft": r.aircraft.name if r.aircraft else None,
-                "units": r.aircraft.units if r.aircraft else None,
-                "passed": r.passed,
-                "error": error_dict(r.error) if r.error else (crash_dict(r) if r.crash else None),
-                "conditions": [condition_dict(c, lazy) for c in r.conditions],
-            }
-        )
-    return {
+        record = {
+            "path": r.path,
+            "config": list(r.config_files),
+            "aircraft": r.aircraft.name if r.aircraft else None,
+            "units": r.aircraft.units if r.aircraft else None,
+            **({} if swept else {"passed": r.passed}),
+            "error": error_dict(r.error) if r.error else (crash_dict(r) if r.crash else None),
+            "conditions": [condition_dict(c, lazy) for c in r.conditions],
+        }
+        if swept:
+            record["passed"] = later(lazy, lambda r=r: r.passed)
+        files.append(record)
+    out: dict = {
         "schema": SCHEMA,
         "stabcheck_version": __version__,
         "profile": profile,
         "config": applied_configs(results),
-        "passed": all(r.passed for r in results) and any(r.evaluated for r in results),  # never judged: no pass
-        "files": files,
     }
+    # never judged (nothing evaluated): no pass
+    verdict = later(lazy, lambda: all(r.passed for r in results) and any(r.evaluated for r in results))
+    if not swept:
+        out["passed"] = verdict
+    out["files"] = files
+    if swept:
+        out["passed"] = verdict
+    return out
+
+
+class Encoder(json.JSONEncoder):
+    """json's encoder that makes a report.points_json.Later value when it reaches it."""
+
+    def default(self, o):
+        from stabcheck.report.points_json import Later
+
+        if isinstance(o, Later):
+            return o.make()
+        return super().default(o)
 
 
 def render_report(results, options) -> str:
@@ -269,7 +294,7 @@ FLUSH = 1 << 16  # text pieces of the encoder held before they are handed to the
 def write_report(results, options, sink) -> None:
     """The JSON document written to ``sink`` piece by piece (json.JSONEncoder.iterencode), each swept
     condition's grid points built part by part as they are written; the same text as render_report."""
-    encoder = json.JSONEncoder(indent=2, ensure_ascii=False, allow_nan=False)
+    encoder = Encoder(indent=2, ensure_ascii=False, allow_nan=False)
     pieces: list[str] = []
     for piece in encoder.iterencode(json_safe(document(results, options.profile, lazy=True))):
         pieces.append(piece)

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import csv
 import io
+import tempfile
 from collections.abc import Callable
 
 import pyarrow as pa
@@ -54,39 +55,34 @@ _READ: dict[pa.DataType, Callable[[str], object]] = {
 }
 
 
-def _schema(header: list[str], groups) -> pa.Schema:
-    swept: set[str] = set()
-    for _, cond, part in groups:
-        if cond is None or part is None:
-            continue
-        if csv_report._columnar(part):
-            swept.update(part.names)
-        else:
-            for record in csv_report._records(cond, part):
-                swept.update(record["values"])
+def _schema(header: list[str], swept) -> pa.Schema:
     return pa.schema([pa.field(name, column_type(name, frozenset(swept))) for name in header])
 
 
-def _table(text: str, schema: pa.Schema) -> pa.Table:
-    """The rows of a piece of the CSV (without its header) as a table of ``schema``: an empty cell is a null."""
+def _table(text: str, columns: list[str], schema: pa.Schema) -> pa.Table:
+    """The rows of a piece of the CSV (without its header) with ``columns`` as a table of ``schema``: an empty cell,
+    or a column the piece does not have, is a null."""
     rows = list(csv.reader(io.StringIO(text, newline="")))
-    columns = []
-    for j, field in enumerate(schema):
+    where = {name: j for j, name in enumerate(columns)}
+    arrays = []
+    for field in schema:
         read = _READ[field.type]
-        columns.append(pa.array([None if row[j] == "" else read(row[j]) for row in rows], type=field.type))
-    return pa.Table.from_arrays(columns, schema=schema)
+        j = where.get(field.name)
+        cells = [None] * len(rows) if j is None else [None if row[j] == "" else read(row[j]) for row in rows]
+        arrays.append(pa.array(cells, type=field.type))
+    return pa.Table.from_arrays(arrays, schema=schema)
 
 
 def write_report(results, options, sink) -> None:
-    """The Parquet file written to ``sink`` (called with bytes, in order), a row group per group of rows."""
-    groups = list(csv_report._groups(results))
-    header = csv_report._header(groups)
-    schema = _schema(header, groups)
-    with pq.ParquetWriter(_Sink(sink), schema) as writer:
-        for group in groups:
-            pieces: list[str] = []
-            csv_report.write_rows(group, header, pieces.append)
-            writer.write_table(_table("".join(pieces), schema))
+    """The Parquet file written to ``sink`` (called with bytes, in order), a row group per group of rows. The rows
+    are made (and spooled to a temporary file, report.csv_report.spooled) before the file is begun, since its
+    schema is every column of the run."""
+    with tempfile.TemporaryFile() as spool:
+        header, pieces, swept = csv_report.spooled(results, spool)
+        schema = _schema(header, swept)
+        with pq.ParquetWriter(_Sink(sink), schema) as writer:
+            for columns, text in pieces():
+                writer.write_table(_table(text, columns, schema))
 
 
 def render_report(results, options) -> bytes:

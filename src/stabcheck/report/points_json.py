@@ -151,28 +151,48 @@ class Items(list):
 
 
 def _point_records(envelope):
-    for part in envelope.points.parts:
+    for part in envelope.points.stream_parts():
         yield from column_point_dicts(part) if hasattr(part, "mode_columns") else map(point_dict, part.points)
+
+
+class Later:
+    """A value of the JSON document made when the encoder reaches it (report.json_report.Encoder): what follows a
+    swept condition's points and is known only once they are made (its summary, the verdicts)."""
+
+    __slots__ = ("make",)
+
+    def __init__(self, make):
+        self.make = make
 
 
 def envelope_dict(envelope, lazy: bool = False) -> dict:
     """The keys a swept or uncertain condition adds to its record; ``lazy``: the points as an Items that builds
-    their records part by part as they are written."""
+    their records part by part as they are written, and what sums them up (``uncertainty``, ``points_passed``)
+    as Later values after them."""
     out: dict = {"sweep": {path: list(values) for path, values in envelope.axes}}
-    if envelope.parameters:
-        out["uncertainty"] = {
-            "parameters": list(envelope.parameters),
-            "samples": envelope.samples,
-            "seed": envelope.seed,
-            "min_probability": envelope.min_probability,
-            "worst_case": envelope.worst_case,
-            "redrawn": sum(p.redrawn for p in envelope.points),
-        }
-    out["points_passed"] = envelope.passed
     if envelope.axes:
         out["nominal_on_grid"] = envelope.off_grid is None
     if lazy:
         out["points"] = Items(lambda: _point_records(envelope), len(envelope.points))
     else:
         out["points"] = list(_point_records(envelope))
+    if envelope.parameters:
+        out["uncertainty"] = later(lazy, lambda: _uncertainty_dict(envelope))
+    out["points_passed"] = later(lazy, lambda: envelope.passed)
     return out
+
+
+def later(lazy: bool, make):
+    """``make()`` now, or (``lazy``) a Later that makes it, safe to encode, when the encoder reaches it."""
+    return Later(lambda: json_safe(make())) if lazy else make()
+
+
+def _uncertainty_dict(envelope) -> dict:
+    return {
+        "parameters": list(envelope.parameters),
+        "samples": envelope.samples,
+        "seed": envelope.seed,
+        "min_probability": envelope.min_probability,
+        "worst_case": envelope.worst_case,
+        "redrawn": envelope.summary.redrawn,
+    }

@@ -13,18 +13,16 @@ interval, and the worst case. Renderers only read.
 
 from __future__ import annotations
 
-import numpy as np
 from rich import box
 from rich.table import Table
 from rich.text import Text
 
-from stabcheck.envelope.results import ALL_RULES
+from stabcheck.envelope.results import ALL_RULES, FIRST_FAILING
 from stabcheck.report.numbers import doubling_text, shown
 from stabcheck.report.numbers import margin_text as margins
 from stabcheck.text_safety import printable
 from stabcheck.vocabulary import DUTCH_ROLL, ROLL_SUBSIDENCE, SHORT_PERIOD, SPIRAL
 
-FIRST_FAILING = 10  # the failing grid points the summary lists
 EVERY_POINT = "every grid point: --all-points, or --format csv, json or parquet"
 
 
@@ -113,27 +111,15 @@ def worst_lines(envelope) -> list[Text]:
 
 
 def failing(envelope, first: int = FIRST_FAILING) -> tuple[int, list]:
-    """(how many grid points failed, the first ``first`` of them in grid order): only those are built."""
-    count = 0
-    out: list = []
-    for part in envelope.points.parts:
-        where = np.flatnonzero(~part.passed())
-        count += len(where)
-        out += [part.point(int(i)) for i in where[: first - len(out)]]
-        part.release()
-    return count, out
+    """(how many grid points failed, the first ``first`` of them in grid order), from the envelope's summary."""
+    summary = envelope.summary
+    return summary.failed, summary.first_failing[:first]
 
 
 def least_probabilities(envelope) -> list:
     """Per rule (ALL_RULES first, then in the order first met), (point, rule) with the least P(pass): the first
     point of equal P; rules no sample evaluated are left out."""
-    least: dict = {}
-    for point in envelope.points:
-        for rule, probability in point.probability.items():
-            p = probability.p
-            if p is not None and (rule not in least or p < least[rule][0]):
-                least[rule] = (p, point)
-    return [(point, rule) for rule, (_, point) in least.items()]
+    return envelope.summary.least_probabilities()
 
 
 def probability_table(envelope, rows=None) -> Table:
@@ -191,9 +177,14 @@ def render(cond, console, all_points: bool = False) -> None:
             print_whole(console, failing_table(envelope, first), keys=len(envelope.axes))
         console.print(Text(EVERY_POINT, style="dim"))
     if envelope.parameters:
-        redrawn = sum(p.redrawn for p in envelope.points)
-        summary = not all_points and count > 1
-        print_whole(console, probability_table(envelope, least_probabilities(envelope) if summary else None))
+        redrawn = envelope.summary.redrawn
+        if all_points:
+            rows = None
+        elif count > 1:
+            rows = least_probabilities(envelope)
+        else:  # a single point: its every rule
+            rows = [(envelope.summary.first, rule) for rule in envelope.summary.first.probability]
+        print_whole(console, probability_table(envelope, rows))
         console.print(
             Text(
                 f"redrawn samples (a normal draw of the wrong sign): {redrawn}; P(pass) below "
@@ -202,7 +193,7 @@ def render(cond, console, all_points: bool = False) -> None:
         )
         if not envelope.worst_case:
             console.print(Text("worst case not searched (--worst-case)", style="dim"))
-    for point in () if envelope.axes else envelope.points:  # with axes, the failing points show it
+    for point in () if envelope.axes else [envelope.summary.first]:  # with axes, the failing points show it
         if point.problem is not None:
             console.print(Text(f"FAIL {printable(point.name)}: {printable(point.problem)}", style="bold red"))
     if envelope.warning:

@@ -224,6 +224,7 @@ class Points(Sequence):
         self._stream: Iterator | None = None
         self._parts: tuple | None = None
         self._count = count
+        self._kept = stream is None or keep
         if stream is not None and keep:
             self._parts = tuple(self._counted(stream))
         elif stream is not None:
@@ -239,6 +240,11 @@ class Points(Sequence):
             self._summary.add(part)
             yield part
             part.release()
+
+    @property
+    def kept(self) -> bool:
+        """The parts are held (else they are handed out once, by stream_parts)."""
+        return self._kept
 
     @property
     def parts(self) -> tuple:

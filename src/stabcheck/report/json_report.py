@@ -121,7 +121,8 @@ def check_dict(check) -> dict:
 
 
 def condition_dict(result, lazy: bool = False) -> dict:
-    """The record of one condition; a swept or uncertain one's ``passed`` follows its points (it needs them all)."""
+    """The record of one condition; a swept or uncertain one's ``passed`` follows its points when they are streamed
+    (it needs them all)."""
     analysis = result.analysis
     c = analysis.condition
     unidentified = []
@@ -131,12 +132,16 @@ def condition_dict(result, lazy: bool = False) -> dict:
     out = _nominal_dict(result, analysis, c, unidentified)
     envelope = getattr(result, "envelope", None)
     if envelope is not None:
-        from stabcheck.report.points_json import envelope_dict, later
+        from stabcheck.report.points_json import envelope_dict, later, streamed
 
+        after = streamed(envelope)
+        if after:
+            del out["passed"]
         out.update(envelope_dict(envelope, lazy))
         if envelope.warning:
             out["warnings"].append(envelope.warning)
-        out["passed"] = later(lazy, lambda: result.passed)
+        if after:
+            out["passed"] = later(lazy, lambda: result.passed)
     return out
 
 
@@ -144,7 +149,7 @@ def _nominal_dict(result, analysis, c, unidentified) -> dict:
     return {
         "name": c.name,
         "line": c.line,
-        **({"passed": result.passed} if getattr(result, "envelope", None) is None else {}),
+        "passed": None if _streamed(result) else result.passed,  # a streamed envelope's follows its points
         "level": result.level,
         "flight": {
             "V": c.V,
@@ -236,11 +241,12 @@ def json_report(results, profile: str = "notes") -> dict:
 def document(results, profile: str = "notes", lazy: bool = False) -> dict:
     """The JSON document of docs/output.md §4.2 as a value, strings as the files and results give them; ``lazy``:
     grid points as report.points_json.Items, built as they are written. In a document with a swept or uncertain
-    condition, each file's ``passed`` follows its conditions and the document's follows its files: they need every
-    grid point (docs/output.md §4.2: the keys' order is not their meaning)."""
+    condition whose points are streamed (made as they are written, not kept), each file's ``passed`` follows its
+    conditions and the document's follows its files: they need every grid point (docs/output.md §4.2: the keys'
+    order is not their meaning)."""
     from stabcheck.report.points_json import later
 
-    swept = any(getattr(c, "envelope", None) is not None for r in results for c in r.conditions)
+    swept = any(_streamed(c) for r in results for c in r.conditions)
     files = []
     for r in results:
         record = {
@@ -269,6 +275,12 @@ def document(results, profile: str = "notes", lazy: bool = False) -> dict:
     if swept:
         out["passed"] = verdict
     return out
+
+
+def _streamed(result) -> bool:
+    """A condition whose envelope's points are made as the report reads them (report.points_json.streamed)."""
+    envelope = getattr(result, "envelope", None)
+    return envelope is not None and not envelope.points.kept
 
 
 class Encoder(json.JSONEncoder):

@@ -167,19 +167,30 @@ class Later:
 
 def envelope_dict(envelope, lazy: bool = False) -> dict:
     """The keys a swept or uncertain condition adds to its record; ``lazy``: the points as an Items that builds
-    their records part by part as they are written, and what sums them up (``uncertainty``, ``points_passed``)
-    as Later values after them."""
+    their records part by part as they are written. Points streamed (not kept: envelope.results.Points) are made
+    as they are written, so what sums them up (``uncertainty``, ``points_passed``) follows them, as Later values."""
+    after = streamed(envelope)
     out: dict = {"sweep": {path: list(values) for path, values in envelope.axes}}
+    if envelope.parameters and not after:
+        out["uncertainty"] = _uncertainty_dict(envelope)
+    if not after:
+        out["points_passed"] = envelope.passed
     if envelope.axes:
         out["nominal_on_grid"] = envelope.off_grid is None
     if lazy:
         out["points"] = Items(lambda: _point_records(envelope), len(envelope.points))
     else:
         out["points"] = list(_point_records(envelope))
-    if envelope.parameters:
+    if envelope.parameters and after:
         out["uncertainty"] = later(lazy, lambda: _uncertainty_dict(envelope))
-    out["points_passed"] = later(lazy, lambda: envelope.passed)
+    if after:
+        out["points_passed"] = later(lazy, lambda: envelope.passed)
     return out
+
+
+def streamed(envelope) -> bool:
+    """The envelope's points are made as a report reads them, once (envelope.results.Points, not kept)."""
+    return envelope is not None and not envelope.points.kept
 
 
 def later(lazy: bool, make):

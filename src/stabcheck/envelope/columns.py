@@ -162,7 +162,14 @@ class GridColumns:
         return out
 
     def point_names(self) -> list[str]:
-        return [point_name(self.base, self.names, row) for row in self.rows]
+        """envelope.grid.point_name of every point, each axis's value written once per distinct value."""
+        if len(self) == 0 or not self.names:
+            return [point_name(self.base, self.names, row) for row in self.rows]
+        words = []
+        for name, column in zip(self.names, self.rows.T, strict=True):
+            written = {float(v): point_name("", (name,), (v,))[1:] for v in np.unique(column).tolist()}
+            words.append([written[v] for v in column.tolist()])
+        return [" ".join(parts) for parts in zip([self.base] * len(self), *words, strict=True)]
 
     def mode_columns(self) -> dict:
         """Mode name -> (keyed (n,) bool: the point reports the mode; has (n,) bool: it has exact roots;

@@ -148,13 +148,18 @@ def _header(groups) -> list[str]:
 
 def _floats(values, where=None) -> list[str]:
     """_cell of each float of ``values`` (its repr; empty where not finite or not ``where``). One repr of the
-    list writes every float as repr(float) would."""
-    if len(values) == 0:
+    list writes every float as repr(float) would; only the cells written are formatted."""
+    n = len(values)
+    if n == 0:
         return []
-    cells = repr(values.tolist())[1:-1].split(", ")
-    blank = ~np.isfinite(values) if where is None else ~(np.isfinite(values) & where)
-    for i in np.flatnonzero(blank).tolist():
-        cells[i] = ""
+    shown = np.isfinite(values) if where is None else np.isfinite(values) & where
+    if shown.all():
+        return repr(values.tolist())[1:-1].split(", ")
+    cells = [""] * n
+    at = np.flatnonzero(shown)
+    if len(at):
+        for i, cell in zip(at.tolist(), repr(values[at].tolist())[1:-1].split(", "), strict=True):
+            cells[i] = cell
     return cells
 
 

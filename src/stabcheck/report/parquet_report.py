@@ -7,9 +7,9 @@ CSV's, in its order and with its names, each with one type: ``passed`` and ``<ru
 the rest (names, ``problem``, ``failed_rules``, ``identification``, ``worst_found_by``) string. Where the CSV has an
 empty cell (absent, or a number that is not finite) the column holds a null.
 
-The values are the CSV's cells, read back: each float is written by the CSV as its repr, which reads back to the
-same float64, so the two reports cannot differ. The text cells keep the CSV's guard against spreadsheet formulas
-(text_safety.spreadsheet_cell), so a name reads the same in both.
+The values are the CSV's cells, read back by pyarrow.csv with the schema's types: each float is written by the CSV
+as its repr, which reads back to the same float64, so the two reports cannot differ. The text cells keep the CSV's
+guard against spreadsheet formulas (text_safety.spreadsheet_cell), so a name reads the same in both.
 
 pyarrow (the ``arrow`` extra) writes the file with ``pyarrow.parquet.ParquetWriter``, a row group for each group of
 the CSV's rows (a file's error, a condition, or one part of an envelope's points: envelope.results.Points.parts),
@@ -18,12 +18,11 @@ to the binary sink io.safe_files.write_atomic gives it. This module is imported 
 
 from __future__ import annotations
 
-import csv
 import io
 import tempfile
-from collections.abc import Callable
 
 import pyarrow as pa
+import pyarrow.csv as pa_csv
 import pyarrow.parquet as pq
 
 from stabcheck.report import csv_report
@@ -47,29 +46,31 @@ def column_type(name: str, swept: frozenset) -> pa.DataType:
     return pa.float64()
 
 
-_READ: dict[pa.DataType, Callable[[str], object]] = {
-    pa.bool_(): lambda cell: {"true": True, "false": False}[cell],
-    pa.int64(): int,
-    pa.float64(): float,
-    pa.string(): str,
-}
-
-
 def _schema(header: list[str], swept) -> pa.Schema:
     return pa.schema([pa.field(name, column_type(name, frozenset(swept))) for name in header])
 
 
 def _table(text: str, columns: list[str], schema: pa.Schema) -> pa.Table:
-    """The rows of a piece of the CSV (without its header) with ``columns`` as a table of ``schema``: an empty cell,
-    or a column the piece does not have, is a null."""
-    rows = list(csv.reader(io.StringIO(text, newline="")))
-    where = {name: j for j, name in enumerate(columns)}
-    arrays = []
-    for field in schema:
-        read = _READ[field.type]
-        j = where.get(field.name)
-        cells = [None] * len(rows) if j is None else [None if row[j] == "" else read(row[j]) for row in rows]
-        arrays.append(pa.array(cells, type=field.type))
+    """The rows of a piece of the CSV (without its header) with ``columns`` as a table of ``schema``, read by
+    pyarrow.csv with the column types of ``schema`` (a float's repr reads back to the same float64): an empty
+    cell, or a column the piece does not have, is a null."""
+    types = {field.name: field.type for field in schema}
+    read = pa_csv.read_csv(
+        io.BytesIO(text.encode("utf-8")),
+        read_options=pa_csv.ReadOptions(column_names=columns, use_threads=False),
+        parse_options=pa_csv.ParseOptions(newlines_in_values=True),
+        convert_options=pa_csv.ConvertOptions(
+            column_types={name: types[name] for name in columns},
+            null_values=[""],
+            strings_can_be_null=True,
+            true_values=["true"],
+            false_values=["false"],
+        ),
+    )
+    arrays = [
+        read.column(field.name) if field.name in read.column_names else pa.nulls(read.num_rows, field.type)
+        for field in schema
+    ]
     return pa.Table.from_arrays(arrays, schema=schema)
 
 

@@ -283,7 +283,9 @@ def run_check(
         if (config.profile, tuple(config.rules)) not in seen:
             seen.add((config.profile, tuple(config.rules)))
             warn_unused_options(config, aircraft_class=aircraft_class, category=category, required_level=required_level)
-    _tell_problems(report, strict and not stream)  # with stream, what --strict fails is told once the points are made
+    # a streamed grid's verdicts are known once its points are made: what --strict fails is told after the report
+    stream = stream and any(c.envelope is not None for r in report.files for c in r.conditions)
+    _tell_problems(report, strict and not stream)
     if output is not None:
         clash = same_file(output, [r.path for r in report.files])
         if clash:

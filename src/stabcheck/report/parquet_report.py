@@ -11,8 +11,9 @@ The values are the CSV's cells, read back by pyarrow.csv with the schema's types
 as its repr, which reads back to the same float64, so the two reports cannot differ. The text cells keep the CSV's
 guard against spreadsheet formulas (text_safety.spreadsheet_cell), so a name reads the same in both.
 
-pyarrow (the ``arrow`` extra) writes the file with ``pyarrow.parquet.ParquetWriter``, a row group for each group of
-the CSV's rows (a file's error, a condition, or one part of an envelope's points: envelope.results.Points.parts),
+pyarrow (the ``arrow`` extra) writes the file with ``pyarrow.parquet.ParquetWriter``, a row group for each
+ROW_GROUP_ROWS rows or more of the CSV's groups of rows (a file's error, a condition, or one part of an envelope's
+points: envelope.results.Points.parts; a run of fewer rows is one row group),
 to the binary sink io.safe_files.write_atomic gives it. This module is imported only for ``--format parquet``.
 """
 
@@ -27,6 +28,11 @@ import pyarrow.parquet as pq
 
 from stabcheck.report import csv_report
 
+# Rows of a row group, at least (the last one excepted): the groups of rows (envelope parts of up to
+# envelope.run.CHUNK points, conditions, files) are held until there are as many. The writer keeps each row group's
+# metadata (about 100 kB in memory for the Navion's 103 columns) until the file is closed, so a row group per part
+# of 2048 points would grow with the grid (+100 MiB at 10^6 points); held as Arrow tables, 32 768 rows cost ~40 MB.
+ROW_GROUP_ROWS = 32_768
 BOOL_COLUMNS = frozenset(("passed",))
 INT_COLUMNS = frozenset(("level", "redrawn"))
 TEXT_COLUMNS = frozenset(("file", "aircraft", "condition", "point", "problem", "failed_rules"))
@@ -75,15 +81,21 @@ def _table(text: str, columns: list[str], schema: pa.Schema) -> pa.Table:
 
 
 def write_report(results, options, sink) -> None:
-    """The Parquet file written to ``sink`` (called with bytes, in order), a row group per group of rows. The rows
+    """The Parquet file written to ``sink`` (called with bytes, in order), a row group per ROW_GROUP_ROWS rows. The rows
     are made (and spooled to a temporary file, report.csv_report.spooled) before the file is begun, since its
     schema is every column of the run."""
     with tempfile.TemporaryFile() as spool:
         header, pieces, swept = csv_report.spooled(results, spool)
         schema = _schema(header, swept)
         with pq.ParquetWriter(_Sink(sink), schema) as writer:
+            held: list[pa.Table] = []
             for columns, text in pieces():
-                writer.write_table(_table(text, columns, schema))
+                held.append(_table(text, columns, schema))
+                if sum(t.num_rows for t in held) >= ROW_GROUP_ROWS:
+                    writer.write_table(pa.concat_tables(held))
+                    held.clear()
+            if held:
+                writer.write_table(pa.concat_tables(held))
 
 
 def render_report(results, options) -> bytes:

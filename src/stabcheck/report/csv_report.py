@@ -226,12 +226,14 @@ def spooled(results, spool):
     rules: dict = {}
     modes: dict = {}
     spans = []
+    known: dict = {}  # one list of each set of columns, however many groups have it
     for group in _groups(results):
         own: tuple = ({}, {}, {})
         _names(group, *own)
         for into, names in zip((swept, rules, modes), own, strict=True):
             into.update(names)
         columns = _header_of(*own)
+        columns = known.setdefault(tuple(columns), columns)
         buffer = io.StringIO()
         _write_group(csv.writer(buffer), group, columns)
         data = buffer.getvalue().encode("utf-8")

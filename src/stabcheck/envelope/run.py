@@ -8,6 +8,10 @@ worst-case search go through engine.evaluate_stack, arrays only: a pass count, a
 margin per rule, no Python object per sample. A condition whose numbers come from AVL files is built the
 same way (its AVL files were read once, by the loader).
 
+Grid points are made a part at a time by the generator grid_parts, in grid order; envelope.results.Points counts
+each part in the envelope's Summary as it passes and either keeps every part or (EnvelopeOptions.stream) hands each
+to the report once, as it is made, so a streamed run holds one part at a time whatever the grid's size.
+
 Work is chunked: grid points CHUNK at a time; at each grid point the samples CHUNK at a time, keeping
 only counts (passes and evaluations per rule, all-pass, redraws) and the KEEP worst samples per rule,
 so memory does not grow with the number of samples. The worst samples seed the worst-case search

@@ -18,8 +18,9 @@ DEFAULT_MIN_PROBABILITY = 0.95
 # evaluated in chunks and not kept, so they add no memory per sample.
 BYTES_PER_GRID_POINT = 45_000
 # Memory a streamed run (EnvelopeOptions.stream: CSV, JSON, Parquet, the summary table) needs at most, whatever its
-# grid: one chunk of grid points in flight and the summaries (envelope.results.Summary); the peak RSS of a
-# 10^6-point Navion sweep written as CSV or Parquet, rounded up (tests/test_envelope_stream.py).
+# grid: one chunk of grid points in flight and the summaries (envelope.results.Summary). Measured peak RSS of a
+# 10^6-point Navion sweep: 66 MiB as CSV, 192 MiB as Parquet (pyarrow's writer also holds each row group's
+# metadata, so Parquet grows slowly with the grid); rounded up with room for that growth.
 STREAMED_BYTES = 500_000_000
 # Grid points a report that lists every one (JUnit, GitHub annotations, HTML, the table with --all-points) takes in
 # one file: those points are kept until the report is written (BYTES_PER_GRID_POINT each).

@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import sys
@@ -231,8 +232,14 @@ def _tell_problems(report, strict: bool) -> None:
             "for the motions the rules judge); that is not a pass",
             err=True,
         )
+    if strict:
+        _tell_strict(report)
+
+
+def _tell_strict(report) -> None:
+    """On stderr: the warnings that fail the gate under --strict, when nothing else fails it."""
     warned = sum(r.warnings for r in report.files)
-    if strict and warned and all(r.passed for r in report.files) and report.evaluated:
+    if warned and all(r.passed for r in report.files) and report.evaluated:
         echo(f"stabcheck: --strict: {warned} warning{'s fail' if warned > 1 else ' fails'} the gate (exit 1)", err=True)
 
 
@@ -259,8 +266,7 @@ def run_check(
 ) -> int:
     from stabcheck.api import check
     from stabcheck.config import ConfigError, Configurations
-    from stabcheck.io.safe_files import write_atomic
-    from stabcheck.report import BINARY_FORMATS, RenderOptions, write_report
+    from stabcheck.report import BINARY_FORMATS, STREAMED_FORMATS, RenderOptions
     from stabcheck.report.progress import ProgressBar
 
     if output_format in BINARY_FORMATS and not _can_write_binary(output_format, output):
@@ -275,72 +281,110 @@ def run_check(
             echo(f"stabcheck: {printable(str(exc))}", err=True)
             return EXIT_USAGE
 
-    configurations = Configurations(config_file, no_config, profile, required_level)
-    try:  # each file's configuration is read and validated before any aircraft is analysed
-        report = check(
-            paths,
-            config=configurations,
-            aircraft_class=aircraft_class,
-            category=category,
-            exclude=exclude,
-            worst_case=worst_case,
-            min_probability=min_probability,
-            progress=ProgressBar(sys.stderr),
-            jobs=cluster or jobs,
-            strict=strict,
-        )
-    except ConfigError as exc:
-        echo(f"stabcheck: configuration error:\n{exc}", err=True)
-        return EXIT_USAGE
-    finally:  # every chunk has come back: the report needs no worker
-        if cluster is not None:
-            cluster.close()
-    seen = set()
-    for config in configurations.applied():  # once for each profile and rule set the files were judged under
-        if (config.profile, tuple(config.rules)) not in seen:
-            seen.add((config.profile, tuple(config.rules)))
-            warn_unused_options(config, aircraft_class=aircraft_class, category=category, required_level=required_level)
-    _tell_problems(report, strict)
-    if output is not None:
-        clash = same_file(output, [r.path for r in report.files])
-        if clash:
-            echo(f"stabcheck: not writing the report to {output}: it is one of the files being checked", err=True)
+    # a streamed grid's chunks are computed while the report is written: the cluster stays open until it is
+    with contextlib.closing(cluster) if cluster is not None else contextlib.nullcontext():
+        configurations = Configurations(config_file, no_config, profile, required_level)
+        # a sweep's grid points are handed to these reports as they are made, never all held (docs/envelopes.md §5);
+        # the others list every point, so they keep them, up to envelope.options.MAX_LISTED_POINTS in a file
+        stream = output_format in STREAMED_FORMATS and not all_points
+        progress = ProgressBar(sys.stderr)
+        try:  # each file's configuration is read and validated before any aircraft is analysed
+            report = check(
+                paths,
+                config=configurations,
+                aircraft_class=aircraft_class,
+                category=category,
+                exclude=exclude,
+                worst_case=worst_case,
+                min_probability=min_probability,
+                progress=progress,
+                jobs=cluster or jobs,
+                strict=strict,
+                stream=stream,
+                listed=not stream,
+            )
+        except ConfigError as exc:
+            echo(f"stabcheck: configuration error:\n{exc}", err=True)
             return EXIT_USAGE
-    console = None
-    if output is None and output_format == "table" and _writes_utf8(sys.stdout):
-        from rich.console import Console
+        seen = set()
+        for config in configurations.applied():  # once for each profile and rule set the files were judged under
+            if (config.profile, tuple(config.rules)) not in seen:
+                seen.add((config.profile, tuple(config.rules)))
+                warn_unused_options(
+                    config, aircraft_class=aircraft_class, category=category, required_level=required_level
+                )
+        # a streamed grid's verdicts are known once its points are made: what --strict fails is told after the report
+        stream = stream and any(c.envelope is not None for r in report.files for c in r.conditions)
+        _tell_problems(report, strict and not stream)
+        if output is not None:
+            clash = same_file(output, [r.path for r in report.files])
+            if clash:
+                progress.stop()
+                echo(f"stabcheck: not writing the report to {output}: it is one of the files being checked", err=True)
+                return EXIT_USAGE
+        if stream and output_format == "table":
+            _make_summaries(report, progress)
+        console = None
+        if output is None and output_format == "table" and _writes_utf8(sys.stdout):
+            from rich.console import Console
 
-        console = Console(width=_console_width(), markup=False, highlight=False, soft_wrap=False)
-        console.on_broken_pipe = broken_pipe  # type: ignore[method-assign]  # rich's own handler exits 1
-    figures, notice = None, None
-    if output_format == "html":  # the command draws the pictures; the report only inlines them
-        from stabcheck.plots.html_figures import html_figures
+            console = Console(width=_console_width(), markup=False, highlight=False, soft_wrap=False)
+            console.on_broken_pipe = broken_pipe  # type: ignore[method-assign]  # rich's own handler exits 1
+        figures, notice = None, None
+        if output_format == "html":  # the command draws the pictures; the report only inlines them
+            from stabcheck.plots.html_figures import html_figures
 
-        figures, notice = html_figures(report.files)
-    options = RenderOptions(
-        report.profile,
-        nondimensional,
-        shapes,
-        width=_stdout_width() if output is None and sys.stdout.isatty() else None,  # a file, a pipe: not wrapped
-        console=console,
-        excluded=len(report.excluded),
-        figures=figures,
-        notice=notice,
-        transfer=transfer,
-        all_points=all_points,
-    )
-    if output is None:
-        write_report(output_format, report.files, options, lambda piece: echo(piece, nl=False))
-        return report.exit_code
-    try:
-        write_atomic(
-            output,
-            lambda sink: write_report(output_format, report.files, options, sink),
-            binary=output_format in BINARY_FORMATS,
+            figures, notice = html_figures(report.files)
+        options = RenderOptions(
+            report.profile,
+            nondimensional,
+            shapes,
+            width=_stdout_width() if output is None and sys.stdout.isatty() else None,  # a file, a pipe: not wrapped
+            console=console,
+            excluded=len(report.excluded),
+            figures=figures,
+            notice=notice,
+            transfer=transfer,
+            all_points=all_points,
         )
+        code = _write(output_format, output, report, options, progress)
+        if stream and strict:
+            _tell_strict(report)
+        return code
+
+
+def _make_summaries(report, progress) -> None:
+    """Every streamed envelope's summary made now (its grid points computed and dropped) with the progress bar shown,
+    and the bar stopped, before the table is printed."""
+    for result in report.files:
+        for cond in result.conditions:
+            if cond.envelope is not None:
+                cond.envelope.summary  # noqa: B018 (made now)
+    progress.stop()
+
+
+def _write(output_format, output, report, options, progress) -> int:
+    """The report written to stdout or (atomically) to ``output``; streamed grid points are made meanwhile, and the
+    progress bar stopped after. The exit code, or EXIT_USAGE when ``output`` cannot be written."""
+    from stabcheck.io.safe_files import write_atomic
+    from stabcheck.report import BINARY_FORMATS, write_report
+
+    try:
+        if output is None:
+            write_report(output_format, report.files, options, lambda piece: echo(piece, nl=False))
+        else:
+            write_atomic(
+                output,
+                lambda sink: write_report(output_format, report.files, options, sink),
+                binary=output_format in BINARY_FORMATS,
+            )
     except OSError as exc:
+        if output is None:
+            raise
         echo(f"stabcheck: cannot write the report to {output}: {exc.strerror or exc}", err=True)
         return EXIT_USAGE
+    finally:
+        progress.stop()
     return report.exit_code
 
 

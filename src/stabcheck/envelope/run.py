@@ -8,6 +8,10 @@ worst-case search go through engine.evaluate_stack, arrays only: a pass count, a
 margin per rule, no Python object per sample. A condition whose numbers come from AVL files is built the
 same way (its AVL files were read once, by the loader).
 
+Grid points are made a part at a time by the generator grid_parts, in grid order; envelope.results.Points counts
+each part in the envelope's Summary as it passes and either keeps every part or (EnvelopeOptions.stream) hands each
+to the report once, as it is made, so a streamed run holds one part at a time whatever the grid's size.
+
 Work is chunked: grid points CHUNK at a time; at each grid point the samples CHUNK at a time, keeping
 only counts (passes and evaluations per rule, all-pass, redraws) and the KEEP worst samples per rule,
 so memory does not grow with the number of samples. The chunks are tasks of two chunk functions,
@@ -65,14 +69,37 @@ def evaluate_envelope(filename: str, condition, config, grading, options: Envelo
     """Every grid point of ``condition`` (a FlightCondition with ``envelope``), with its Monte Carlo and worst
     case when the condition is uncertain: an EnvelopeResult. ``jobs``: the processes (batch.pool: 1 this one,
     0 every core) or the batch.DaskPool that run the chunks: the grid's chunks of a sweep, the samples' chunks
-    of each grid point's Monte Carlo; the results are the same whichever runs them."""
+    of each grid point's Monte Carlo; the results are the same whichever runs them. With ``options.stream`` its
+    points are computed only as a report reads them, part by part, and not kept (envelope.results.Points); else
+    all now, and kept."""
     options = options or EnvelopeOptions()
+    source = condition.envelope
+    sweep, uncertainty = source.envelope.sweep, source.envelope.uncertainty
+    size = sweep.size if sweep else 1
+    parts = grid_parts(condition, config, grading, options, jobs)
+    parameters = uncertainty.names if uncertainty else ()
+    return EnvelopeResult(
+        tuple((a.path, a.values) for a in sweep.axes) if sweep else (),
+        parameters,
+        uncertainty.samples if uncertainty else 0,
+        uncertainty.seed if uncertainty else 0,
+        Points(stream=parts, count=size, keep=not options.stream),
+        source.warning,
+        options.min_probability,
+        options.worst_case,
+        _off_grid(source, sweep),
+    )
+
+
+def grid_parts(condition, config, grading, options: EnvelopeOptions, jobs=1):
+    """The grid points of ``condition`` in grid order, CHUNK at a time, each chunk computed when it is asked for:
+    an envelope.columns.GridColumns without uncertainty, else an envelope.results.PointList of the points with
+    their Monte Carlo (and worst case); the chunks run where ``jobs`` says (evaluate_envelope)."""
     source = condition.envelope
     sweep, uncertainty = source.envelope.sweep, source.envelope.uncertainty
     swept = sweep.names if sweep else ()
     size = sweep.size if sweep else 1
     tasks = -(-size // CHUNK) if uncertainty is None else size * -(-uncertainty.samples // CHUNK)
-    parts: list = []
     clock = _SearchClock()
     quiet = dataclasses.replace(options, progress=None)  # what a chunk function is given (the progress stays here)
     with batch.pool(jobs, tasks) as executor:
@@ -80,24 +107,12 @@ def evaluate_envelope(filename: str, condition, config, grading, options: Envelo
             grid = ((condition, swept, start, CHUNK, config, grading, quiet) for start in range(0, size, CHUNK))
             for columns in batch.ordered(_grid_chunk, grid, executor):
                 _advance(options.progress, len(columns))
-                parts.append(columns)
+                yield columns
         else:
             for start in range(0, size, CHUNK):
                 rows = grid_chunk(sweep, start, CHUNK) if sweep else np.zeros((1, 0))
                 left = size - start  # grid points left, this chunk's included
-                parts.append(_uncertain_chunk(condition, swept, rows, config, grading, options, executor, clock, left))
-    parameters = uncertainty.names if uncertainty else ()
-    return EnvelopeResult(
-        tuple((a.path, a.values) for a in sweep.axes) if sweep else (),
-        parameters,
-        uncertainty.samples if uncertainty else 0,
-        uncertainty.seed if uncertainty else 0,
-        Points(parts),
-        source.warning,
-        options.min_probability,
-        options.worst_case,
-        _off_grid(source, sweep),
-    )
+                yield _uncertain_chunk(condition, swept, rows, config, grading, options, executor, clock, left)
 
 
 def _uncertain_chunk(condition, swept, rows, config, grading, options, executor, clock, left: int) -> PointList:
@@ -121,6 +136,7 @@ def _uncertain_chunk(condition, swept, rows, config, grading, options, executor,
         records.append(record)
     if options.worst_case:
         records = _searched(condition, records, seeds, config, grading, options, clock, left - len(rows))
+    columns.release()
     return PointList(records)
 
 

@@ -4,12 +4,12 @@ a closed pipe, Ctrl-C, --output safety, one file's crash, options a profile does
 from __future__ import annotations
 
 import os
+import select
 import signal
 import stat
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 from tests.conftest import DATA, REFERENCE, ROOT
 
@@ -88,36 +88,37 @@ def test_closing_the_pipe_early_exits_141_quietly():
     assert "Traceback" not in pipeline.stderr and "BrokenPipe" not in pipeline.stderr
 
 
-def _wait_until_running(pid: int, timeout: float = 60.0) -> None:
-    """Until the child has loaded numpy (so the interpreter's SIGINT handler is long installed and stabcheck is
-    at work), read from /proc; elsewhere a fixed 1.5 s. A loaded machine can take more than a second to start."""
-    maps = Path(f"/proc/{pid}/maps")
-    if not maps.exists():
-        time.sleep(1.5)
-        return
+def _wait_until_checking(process, timeout: float = 60.0) -> str:
+    """Until the child (run with ``-X importtime``, which writes each import to stderr as it happens) has imported
+    the check subcommand's module: that import is made inside the console script's ``main``, so stabcheck's
+    interrupt handling is in place. (Before it, a Ctrl-C ends the interpreter's start-up by the signal itself,
+    which a shell also reports as 130.)"""
     deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        try:
-            if "numpy" in maps.read_text():
-                time.sleep(0.2)
-                return
-        except OSError:
-            return
-        time.sleep(0.05)
+    seen = b""  # read from the pipe's descriptor itself: nothing is left in a buffer that select cannot see
+    while time.monotonic() < deadline and b"stabcheck.cli.check" not in seen:
+        ready, _, _ = select.select([process.stderr], [], [], 0.5)
+        if ready:
+            chunk = os.read(process.stderr.fileno(), 65536)
+            if not chunk:
+                break
+            seen = seen[-200:] + chunk
+    time.sleep(0.2)
+    return seen.decode(errors="replace")  # the end of what was read (for a failure's message)
 
 
 def test_ctrl_c_exits_130():
     process = subprocess.Popen(
-        [sys.executable, "-m", "stabcheck", *[str(B747)] * 2000],
+        [sys.executable, "-X", "importtime", "-m", "stabcheck", *[str(B747)] * 2000],
         env=ENV,
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
         text=True,
     )
-    _wait_until_running(process.pid)
+    _wait_until_checking(process)
     process.send_signal(signal.SIGINT)
     _out, err = process.communicate(timeout=60)
     assert process.returncode == 130 and "Traceback" not in err
+    assert "stabcheck: interrupted" in err  # the rest of stderr, after the imports read above
 
 
 def test_output_never_replaces_an_input_file(run_cli, tmp_path):
